@@ -1,0 +1,152 @@
+// xform: configuration. Version, the versioned inline namespace, host/device annotation,
+// the replaceable precondition hook, SIMD level detection and the fast-math warning.
+//
+// Every other xform header includes this one first.
+#ifndef XFORM_CONFIG_HPP
+#define XFORM_CONFIG_HPP
+
+#define XFORM_VERSION_MAJOR 0
+#define XFORM_VERSION_MINOR 1
+#define XFORM_VERSION_PATCH 0
+#define XFORM_VERSION (XFORM_VERSION_MAJOR * 10000 + XFORM_VERSION_MINOR * 100 + XFORM_VERSION_PATCH)
+
+// ---------------------------------------------------------------------------------------------
+// SIMD level. Chosen here and only here (the DirectXMath `_XM_NO_INTRINSICS_` pattern):
+// define XFORM_NO_SIMD to force the scalar reference path. The level is part of the inline
+// namespace, so translation units built with different flags link without ODR violations.
+// ---------------------------------------------------------------------------------------------
+#if defined(XFORM_NO_SIMD) || defined(__CUDACC__) || defined(__CUDA_ARCH__)
+#define XFORM_SIMD_LEVEL 0
+#define XFORM_SIMD_NAME scalar
+#elif defined(__AVX512F__) && defined(__AVX512VL__) && defined(__FMA__)
+#define XFORM_SIMD_LEVEL 4
+#define XFORM_SIMD_NAME avx512
+#elif defined(__AVX2__) && defined(__FMA__)
+#define XFORM_SIMD_LEVEL 3
+#define XFORM_SIMD_NAME avx2
+#elif defined(__SSE4_1__)
+#define XFORM_SIMD_LEVEL 2
+#define XFORM_SIMD_NAME sse4
+#elif defined(__SSE2__) || defined(_M_X64)
+#define XFORM_SIMD_LEVEL 1
+#define XFORM_SIMD_NAME sse2
+#elif defined(__ARM_NEON)
+#define XFORM_SIMD_LEVEL 1
+#define XFORM_SIMD_NAME neon
+#else
+#define XFORM_SIMD_LEVEL 0
+#define XFORM_SIMD_NAME scalar
+#endif
+
+#define XFORM_PP_CAT_(a, b) a##b
+#define XFORM_PP_CAT(a, b) XFORM_PP_CAT_(a, b)
+#define XFORM_PP_STR_(a) #a
+#define XFORM_PP_STR(a) XFORM_PP_STR_(a)
+
+/// The inline namespace: version and SIMD level, e.g. `xform::v0_1_avx2`.
+#define XFORM_ABI_NAMESPACE                                                                        \
+    XFORM_PP_CAT(XFORM_PP_CAT(XFORM_PP_CAT(v, XFORM_VERSION_MAJOR), XFORM_PP_CAT(_, XFORM_VERSION_MINOR)), \
+                 XFORM_PP_CAT(_, XFORM_SIMD_NAME))
+
+#define XFORM_NAMESPACE_BEGIN                                                                      \
+    namespace xform {                                                                              \
+    inline namespace XFORM_ABI_NAMESPACE {
+#define XFORM_NAMESPACE_END                                                                        \
+    }                                                                                              \
+    }
+
+// ---------------------------------------------------------------------------------------------
+// Host/device annotation for CUDA (nvcc, or clang -x cuda).
+// ---------------------------------------------------------------------------------------------
+#if defined(__CUDACC__) || defined(__HIP__)
+#define XFORM_HD __host__ __device__
+#else
+#define XFORM_HD
+#endif
+
+// ---------------------------------------------------------------------------------------------
+// Fast math breaks the NaN and infinity guarantees documented throughout xform.
+// ---------------------------------------------------------------------------------------------
+#if defined(__FAST_MATH__) && !defined(XFORM_ALLOW_FAST_MATH)
+#if defined(__GNUC__) || defined(__clang__)
+#pragma GCC warning "xform: compiled with -ffast-math; NaN, infinity and accuracy guarantees do not hold (define XFORM_ALLOW_FAST_MATH to silence)"
+#endif
+#endif
+
+// ---------------------------------------------------------------------------------------------
+// Precondition hook. Preconditions (an index in range, a documented unit-length argument that
+// is grossly not unit) are checked in debug builds (NDEBUG not defined) or when XFORM_ENABLE_ASSERT
+// is defined, and never when XFORM_DISABLE_ASSERT is defined. A failed check calls the handler
+// installed with xform::set_assert_handler (default: print to stderr and abort). Define
+// XFORM_ASSERT yourself before including xform to replace the mechanism entirely.
+// Bad *data* (NaN, singular matrices, zero quaternions) is never a precondition: it has a
+// documented result. No exceptions are thrown anywhere.
+// ---------------------------------------------------------------------------------------------
+#if !defined(XFORM_ASSERT)
+#if (!defined(NDEBUG) || defined(XFORM_ENABLE_ASSERT)) && !defined(XFORM_DISABLE_ASSERT) &&         \
+    !defined(__CUDA_ARCH__)
+#include <cstdio>
+#include <cstdlib>
+namespace xform {
+/// Signature of a precondition-failure handler: the failed expression, a message, file, line.
+using assert_handler_t = void (*)(const char* expr, const char* msg, const char* file, int line);
+
+namespace assert_detail {
+inline void default_assert_handler(const char* expr, const char* msg, const char* file, int line) {
+    std::fprintf(stderr, "xform: precondition failed: %s (%s) at %s:%d\n", expr, msg, file, line);
+    std::abort();
+}
+inline assert_handler_t& assert_handler_slot() noexcept {
+    static assert_handler_t handler = &default_assert_handler;
+    return handler;
+}
+inline void assert_fail(const char* expr, const char* msg, const char* file, int line) noexcept {
+    assert_handler_slot()(expr, msg, file, line);
+}
+} // namespace assert_detail
+
+/// Installs `handler` for failed preconditions and returns the previous one. A null handler
+/// restores the default (print and abort). A handler that returns lets execution continue.
+inline assert_handler_t set_assert_handler(assert_handler_t handler) noexcept {
+    assert_handler_t previous = assert_detail::assert_handler_slot();
+    assert_detail::assert_handler_slot() = handler ? handler : &assert_detail::default_assert_handler;
+    return previous;
+}
+} // namespace xform
+#define XFORM_ASSERT(cond, msg)                                                                    \
+    ((cond) ? static_cast<void>(0) : ::xform::assert_detail::assert_fail(#cond, msg, __FILE__, __LINE__))
+#define XFORM_ASSERTS_ENABLED 1
+#else
+#define XFORM_ASSERT(cond, msg) static_cast<void>(0)
+#define XFORM_ASSERTS_ENABLED 0
+#endif
+#endif
+
+#include <type_traits>
+
+XFORM_NAMESPACE_BEGIN
+
+/// The scalar types xform is instantiated for. Every class template static_asserts this.
+template <class T>
+inline constexpr bool is_scalar_v = std::is_same_v<T, float> || std::is_same_v<T, double>;
+
+/// Name of the compiled SIMD level ("scalar", "sse2", "sse4", "avx2", "avx512", "neon").
+inline constexpr const char* simd_level_name = XFORM_PP_STR(XFORM_SIMD_NAME);
+
+/// Tag for constructors that leave storage uninitialized (large arrays filled later).
+struct uninit_t {
+    explicit constexpr uninit_t() noexcept = default;
+};
+inline constexpr uninit_t uninit{};
+
+/// Brings `T` into a non-deduced context, so an argument converts to it (e.g. a `deg<T>`).
+template <class T>
+struct type_identity {
+    using type = T;
+};
+template <class T>
+using type_identity_t = typename type_identity<T>::type;
+
+XFORM_NAMESPACE_END
+
+#endif // XFORM_CONFIG_HPP

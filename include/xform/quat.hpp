@@ -1,0 +1,201 @@
+// xform: quaternions `quat<T>`: Hamilton convention (i*j = k), stored x, y, z, w (vector part,
+// then scalar: the lecture's q = (z, s)). Unit quaternions rotate actively: x' = q x q*.
+//
+// There is no positional four-scalar constructor, so quat is not an aggregate and never
+// silently reads w-first data as x-first: use `quat::from_xyzw`, `quat::from_wxyz` or
+// `quat(vec3 v, T w)`. Default construction gives the identity (0, 0, 0, 1); `quat::zero()`
+// gives (0, 0, 0, 0); `quatf(xform::uninit)` leaves storage uninitialized.
+#ifndef XFORM_QUAT_HPP
+#define XFORM_QUAT_HPP
+
+#include "vec.hpp"
+
+XFORM_NAMESPACE_BEGIN
+
+/// Quaternion w + x i + y j + z k, stored (x, y, z, w).
+template <class T>
+struct quat {
+    static_assert(is_scalar_v<T>, "xform: T must be float or double");
+    using value_type = T;
+    T x, y, z, w;
+
+    /// The identity rotation (0, 0, 0, 1).
+    XFORM_HD constexpr quat() noexcept : x(0), y(0), z(0), w(1) {}
+    XFORM_HD explicit quat(uninit_t) noexcept {}  // NOLINT: uninitialized on purpose
+    /// From the vector part v = (x, y, z) and the scalar part w.
+    XFORM_HD constexpr quat(const vec3<T>& v, T w_) noexcept : x(v.x), y(v.y), z(v.z), w(w_) {}
+    template <class U>
+    XFORM_HD explicit constexpr quat(const quat<U>& q) noexcept
+        : x(static_cast<T>(q.x)), y(static_cast<T>(q.y)), z(static_cast<T>(q.z)), w(static_cast<T>(q.w)) {}
+
+    /// From components in storage order x, y, z, w (as GLM's storage, Eigen's coeffs()).
+    [[nodiscard]] XFORM_HD static constexpr quat from_xyzw(T x_, T y_, T z_, T w_) noexcept { return quat(vec3<T>(x_, y_, z_), w_); }
+    /// From components scalar first: w, x, y, z (as GLM's constructor, Eigen's constructor, SciPy's scalar_first).
+    [[nodiscard]] XFORM_HD static constexpr quat from_wxyz(T w_, T x_, T y_, T z_) noexcept { return quat(vec3<T>(x_, y_, z_), w_); }
+    [[nodiscard]] XFORM_HD static constexpr quat identity() noexcept { return {}; }
+    [[nodiscard]] XFORM_HD static constexpr quat zero() noexcept { return quat(vec3<T>(), T(0)); }
+    /// The pure quaternion (v, 0): a vector as a quaternion.
+    [[nodiscard]] XFORM_HD static constexpr quat pure(const vec3<T>& v) noexcept { return quat(v, T(0)); }
+
+    /// The vector (imaginary) part (x, y, z).
+    [[nodiscard]] XFORM_HD constexpr vec3<T> vec() const noexcept { return {x, y, z}; }
+    /// Components in storage order as a vec4 (x, y, z, w).
+    [[nodiscard]] XFORM_HD constexpr vec4<T> xyzw() const noexcept { return {x, y, z, w}; }
+    [[nodiscard]] XFORM_HD T* data() noexcept { return &x; }
+    [[nodiscard]] XFORM_HD const T* data() const noexcept { return &x; }
+};
+
+using quatf = quat<float>;
+using quatd = quat<double>;
+
+// ---- linear-space arithmetic ----------------------------------------------------------------
+
+template <class T>
+[[nodiscard]] XFORM_HD constexpr quat<T> operator+(const quat<T>& a, const quat<T>& b) noexcept { return quat<T>(a.vec() + b.vec(), a.w + b.w); }
+template <class T>
+[[nodiscard]] XFORM_HD constexpr quat<T> operator-(const quat<T>& a, const quat<T>& b) noexcept { return quat<T>(a.vec() - b.vec(), a.w - b.w); }
+template <class T>
+[[nodiscard]] XFORM_HD constexpr quat<T> operator-(const quat<T>& a) noexcept { return quat<T>(-a.vec(), -a.w); }
+template <class T>
+[[nodiscard]] XFORM_HD constexpr quat<T> operator*(const quat<T>& a, type_identity_t<T> s) noexcept { return quat<T>(a.vec() * s, a.w * s); }
+template <class T>
+[[nodiscard]] XFORM_HD constexpr quat<T> operator*(type_identity_t<T> s, const quat<T>& a) noexcept { return a * s; }
+template <class T>
+[[nodiscard]] XFORM_HD constexpr quat<T> operator/(const quat<T>& a, type_identity_t<T> s) noexcept { return quat<T>(a.vec() / s, a.w / s); }
+
+/// Exact component-wise equality (IEEE). q and -q are different quaternions but the same
+/// rotation: see `same_rotation`.
+template <class T>
+[[nodiscard]] XFORM_HD constexpr bool operator==(const quat<T>& a, const quat<T>& b) noexcept {
+    return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w;
+}
+template <class T>
+[[nodiscard]] XFORM_HD constexpr bool operator!=(const quat<T>& a, const quat<T>& b) noexcept { return !(a == b); }
+
+// ---- algebra ----------------------------------------------------------------------------------
+
+/// Hamilton product: (a.w b.v + b.w a.v + a.v x b.v, a.w b.w - a.v . b.v); i*j = k.
+/// For unit quaternions `a * b` is the rotation that applies b first, then a.
+template <class T>
+[[nodiscard]] XFORM_HD constexpr quat<T> operator*(const quat<T>& a, const quat<T>& b) noexcept {
+    return quat<T>::from_xyzw(a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,  //
+                              a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,  //
+                              a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w,  //
+                              a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z);
+}
+template <class T>
+XFORM_HD constexpr quat<T>& operator*=(quat<T>& a, const quat<T>& b) noexcept { return a = a * b; }
+
+/// Conjugate (-v, w); the inverse rotation for a unit quaternion.
+template <class T>
+[[nodiscard]] XFORM_HD constexpr quat<T> conjugate(const quat<T>& q) noexcept { return quat<T>(-q.vec(), q.w); }
+
+/// Four-dimensional dot product.
+template <class T>
+[[nodiscard]] XFORM_HD constexpr T dot(const quat<T>& a, const quat<T>& b) noexcept { return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w; }
+
+/// |q|^2 = x^2 + y^2 + z^2 + w^2 (the "norm" of some texts; see `norm` for |q|).
+template <class T>
+[[nodiscard]] XFORM_HD constexpr T norm_squared(const quat<T>& q) noexcept { return dot(q, q); }
+
+/// |q|, accurate for every finite q (scaled when the square would under- or overflow).
+template <class T>
+[[nodiscard]] XFORM_HD inline T norm(const quat<T>& q) noexcept { return length(q.xyzw()); }
+
+/// q / |q|. The zero quaternion gives the identity (a documented fallback, as a rotation it is
+/// the only defined choice); NaN in gives NaN; an infinite component gives NaN.
+template <class T>
+[[nodiscard]] XFORM_HD inline quat<T> normalize(const quat<T>& q) noexcept {
+    const T d = dot(q, q);
+    if (detail::sq_norm_safe(d)) return q * (T(1) / std::sqrt(d));
+    if (d == T(0) && q.x == T(0) && q.y == T(0) && q.z == T(0) && q.w == T(0)) return quat<T>();
+    const vec4<T> n = normalize(q.xyzw());
+    if (n.x == T(0) && n.y == T(0) && n.z == T(0) && n.w == T(0)) return quat<T>();
+    return quat<T>::from_xyzw(n.x, n.y, n.z, n.w);
+}
+
+/// Multiplicative inverse conj(q) / |q|^2; equals the conjugate for unit q. The zero
+/// quaternion (no inverse) gives the zero quaternion; NaN in gives NaN.
+template <class T>
+[[nodiscard]] XFORM_HD inline quat<T> inverse(const quat<T>& q) noexcept {
+    const T d = dot(q, q);
+    if (detail::sq_norm_safe(d)) return conjugate(q) / d;
+    const T m = max_abs(q.xyzw());
+    if (m == T(0)) return quat<T>::zero();
+    const quat<T> s = q / m;  // 1/q = (1/m) * 1/(q/m)
+    return conjugate(s) / (dot(s, s) * m);
+}
+
+/// Rotates v by the unit quaternion q: q (v, 0) q*, computed as t = 2 q.v x v,
+/// v' = v + w t + q.v x t (15 multiplies). For non-unit q the result is not scaled by |q|^2
+/// as the sandwich would be, but is not a rotation either: normalize q first.
+template <class T>
+[[nodiscard]] XFORM_HD constexpr vec3<T> rotate(const quat<T>& q, const vec3<T>& v) noexcept {
+    const vec3<T> u = q.vec();
+    const vec3<T> t = cross(u, v) * T(2);
+    return v + t * q.w + cross(u, t);
+}
+/// The group action: `q * v` rotates v by the unit quaternion q (same as `rotate(q, v)`).
+template <class T>
+[[nodiscard]] XFORM_HD constexpr vec3<T> operator*(const quat<T>& q, const vec3<T>& v) noexcept { return rotate(q, v); }
+
+// ---- double cover -----------------------------------------------------------------------------
+
+/// The representative of {q, -q} with w > 0; where w == 0 (either sign) the first non-zero of
+/// x, y, z is positive and w is +0. The zero quaternion stays zero (signs cleared); NaN stays NaN.
+template <class T>
+[[nodiscard]] XFORM_HD constexpr quat<T> canonical(const quat<T>& q) noexcept {
+    if (q.w > T(0)) return q;
+    if (q.w < T(0)) return -q;
+    if (q.w != q.w) return q;  // NaN
+    const T s = q.x != T(0) ? q.x : (q.y != T(0) ? q.y : q.z);
+    const quat<T> r = (s < T(0)) ? -q : q;
+    return quat<T>(r.vec() + vec3<T>(), T(0));  // + 0 turns -0 into +0
+}
+
+/// Rotation angle of q in [0, pi]: 2 atan2(|v|, |w|). Right for non-unit q (scale-free) and
+/// accurate near 0 and pi, unlike 2 acos(w). The zero quaternion gives 0; NaN gives NaN.
+template <class T>
+[[nodiscard]] XFORM_HD inline T angle(const quat<T>& q) noexcept {
+    return T(2) * std::atan2(length(q.vec()), std::fabs(q.w));
+}
+
+/// Unit rotation axis v / |v| with the sign of w folded in, so that angle(q) in [0, pi] and
+/// axis(q) describe the same rotation. A rotation by 0 (v == 0) has no axis: gives (1, 0, 0).
+/// NaN gives NaN.
+template <class T>
+[[nodiscard]] XFORM_HD inline vec3<T> axis(const quat<T>& q) noexcept {
+    const vec3<T> v = q.w < T(0) ? -q.vec() : q.vec();
+    const T n = length(v);
+    if (n == T(0)) return vec3<T>::unit_x();
+    return v / n;
+}
+
+/// Angle in [0, pi] of the rotation taking a to b: angle(conj(a) * b). Sign-safe (q and -q are
+/// the same rotation) and scale-free.
+template <class T>
+[[nodiscard]] XFORM_HD inline T angular_distance(const quat<T>& a, const quat<T>& b) noexcept {
+    return angle(conjugate(a) * b);
+}
+
+/// True when a and b are the same rotation (up to sign and scale) within tol_eps * eps radians.
+/// NaN gives false.
+template <class T>
+[[nodiscard]] XFORM_HD inline bool same_rotation(const quat<T>& a, const quat<T>& b, type_identity_t<T> tol_eps = 4) noexcept {
+    return angular_distance(a, b) <= tol_eps * std::numeric_limits<T>::epsilon();
+}
+
+/// Component-wise approximate equality (no sign folding), tolerance in units of epsilon as
+/// for vectors.
+template <class T>
+[[nodiscard]] XFORM_HD constexpr bool approx_equal(const quat<T>& a, const quat<T>& b, type_identity_t<T> tol_eps = 4) noexcept {
+    return approx_equal(a.xyzw(), b.xyzw(), tol_eps);
+}
+
+/// True when every component is finite.
+template <class T>
+[[nodiscard]] XFORM_HD inline bool is_finite(const quat<T>& q) noexcept { return is_finite(q.xyzw()); }
+
+XFORM_NAMESPACE_END
+
+#endif // XFORM_QUAT_HPP
