@@ -31,3 +31,11 @@ endforeach()
 
 # Further ctest cases (packaging, standalone headers, fast-math warning) live here:
 include(${CMAKE_CURRENT_SOURCE_DIR}/extra_tests.cmake OPTIONAL)
+
+# docs/accuracy.md generator: cmake --build <build> --target accuracy_md
+add_executable(accuracy_report accuracy_report.cpp)
+target_link_libraries(accuracy_report PRIVATE xform_test_support)
+add_custom_target(accuracy_md
+    COMMAND accuracy_report ${PROJECT_SOURCE_DIR}/docs/accuracy.md
+    DEPENDS accuracy_report
+    COMMENT "Regenerating docs/accuracy.md")

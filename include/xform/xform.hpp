@@ -32,6 +32,7 @@
 #include "vec.hpp"
 #include "mat.hpp"
 #include "quat.hpp"
+#include "rotation.hpp"
 #include "io.hpp"
 
 #endif // XFORM_XFORM_HPP

@@ -228,7 +228,8 @@ ld max_abs_diff(const lmat3& ref, const xform::mat3<T>& m) {
 /// max |ref_i - v_i|.
 template <class T>
 ld max_abs_diff(lvec3 ref, const xform::vec3<T>& v) {
-    return std::fmax(std::fmax(std::fabs(ref.x - v.x), std::fabs(ref.y - v.y)), std::fabs(ref.z - v.z));
+    const lvec3 d = ref - to_ld(v);
+    return std::fmax(std::fmax(std::fabs(d.x), std::fabs(d.y)), std::fabs(d.z));
 }
 
 inline std::ostream& operator<<(std::ostream& os, lvec3 v) { return os << '(' << v.x << ", " << v.y << ", " << v.z << ')'; }

@@ -1,0 +1,262 @@
+// xform: the rotation core. Quaternion <-> matrix, axis-angle, the exponential map of rotation
+// vectors (Rodrigues) and its log, rotation-matrix analysis, hat and vee.
+//
+// Accuracy (worst case over every regime, in eps of T, measured against long double; see
+// docs/accuracy.md): exp to quat 4 and |1 - |q|| 2; exp to matrix entries 8, orthogonality 12;
+// log 8 (rotation) and 6 (angle) for every angle in [0, pi], exactly pi included; matrix to
+// quat 3; quat to matrix 4 for |q| = 1 +- 1e-3.
+//
+// A rotation vector r is axis times angle: theta = |r|, r_hat = r / theta.
+#ifndef XFORM_ROTATION_HPP
+#define XFORM_ROTATION_HPP
+
+#include <cmath>
+#include <limits>
+
+#include "mat.hpp"
+#include "quat.hpp"
+
+XFORM_NAMESPACE_BEGIN
+
+/// A unit axis and an angle in radians.
+template <class T>
+struct axis_angle {
+    vec3<T> axis;  ///< unit length
+    T angle;       ///< radians
+};
+
+// ---- hat and vee -----------------------------------------------------------------------------
+
+/// The cross-product matrix (slide 23's `(a x)`): hat(a) * v == cross(a, v). Skew-symmetric.
+template <class T>
+[[nodiscard]] XFORM_HD constexpr mat3<T> hat(const vec3<T>& a) noexcept {
+    return {{T(0), a.z, -a.y}, {-a.z, T(0), a.x}, {a.y, -a.x, T(0)}};
+}
+
+/// The vector of the skew-symmetric part of m: ((m21 - m12)/2, (m02 - m20)/2, (m10 - m01)/2)
+/// in row-column indices, so vee(hat(a)) == a exactly. Inverse of `hat` on skew matrices.
+template <class T>
+[[nodiscard]] XFORM_HD constexpr vec3<T> vee(const mat3<T>& m) noexcept {
+    return {(m[1].z - m[2].y) * T(0.5), (m[2].x - m[0].z) * T(0.5), (m[0].y - m[1].x) * T(0.5)};
+}
+
+// ---- quaternion to matrix ----------------------------------------------------------------------
+
+namespace detail {
+// The rotation matrix of a unit quaternion (u, w), reduced form: 1 - 2(y^2 + z^2) on the
+// diagonal. Used where (u, w) is unit by construction (to within 2 eps).
+template <class T>
+XFORM_HD constexpr mat3<T> mat3_from_unit_quat(const vec3<T>& u, T w) noexcept {
+    const T x2 = u.x + u.x, y2 = u.y + u.y, z2 = u.z + u.z;
+    const T xx = u.x * x2, yy = u.y * y2, zz = u.z * z2;
+    const T xy = u.x * y2, xz = u.x * z2, yz = u.y * z2;
+    const T wx = w * x2, wy = w * y2, wz = w * z2;
+    return {{T(1) - (yy + zz), xy + wz, xz - wy},  //
+            {xy - wz, T(1) - (xx + zz), yz + wx},  //
+            {xz + wy, yz - wx, T(1) - (xx + yy)}};
+}
+} // namespace detail
+
+/// The rotation matrix of q, exact in its scale: the non-reduced form
+/// (w^2 + x^2 - y^2 - z^2, 2(xy + wz), ...) divided by |q|^2, so a slightly non-unit q gives a
+/// rotation within 4 eps, and R(q) == R(-q) exactly. The zero quaternion gives the identity (as
+/// `normalize` does); a q whose |q|^2 would under- or overflow is normalized first; NaN gives NaN.
+template <class T>
+[[nodiscard]] XFORM_HD inline mat3<T> to_mat3(const quat<T>& q0) noexcept {
+    quat<T> q = q0;
+    T n = dot(q, q);
+    if (!detail::sq_norm_safe(n)) {
+        q = normalize(q);  // zero -> identity, NaN -> NaN, tiny/huge -> unit
+        n = dot(q, q);
+    }
+    const T s = T(1) / n;
+    const T xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z, ww = q.w * q.w;
+    const T xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
+    const T wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
+    const T s2 = s + s;
+    return {{((ww + xx) - (yy + zz)) * s, (xy + wz) * s2, (xz - wy) * s2},
+            {(xy - wz) * s2, ((ww + yy) - (xx + zz)) * s, (yz + wx) * s2},
+            {(xz + wy) * s2, (yz - wx) * s2, ((ww + zz) - (xx + yy)) * s}};
+}
+
+/// The 4x4 homogeneous rotation of q: `to_mat3(q)` embedded, no translation.
+template <class T>
+[[nodiscard]] XFORM_HD inline mat4<T> to_mat4(const quat<T>& q) noexcept {
+    return mat4<T>(to_mat3(q));
+}
+
+// ---- matrix to quaternion ----------------------------------------------------------------------
+
+/// The unit quaternion of a rotation matrix by Shepperd's pivot (Shepperd 1978): the largest of
+/// 4w^2 - 1 = tr, and 4x^2 - 1, 4y^2 - 1, 4z^2 - 1 on the diagonal, is computed by a square root
+/// and the other three from sums and differences of the off-diagonal pairs; about 2.4 eps, no
+/// loss near pi. Returns w >= 0. Assumes `r` is a rotation: a scaled, sheared or noisy matrix
+/// gives a silently wrong (non-unit) result, so take its nearest rotation first. NaN gives NaN.
+template <class T>
+[[nodiscard]] XFORM_HD inline quat<T> to_quat(const mat3<T>& r) noexcept {
+    // m_rc is row r, column c: r[c] component r.
+    const T m00 = r[0].x, m11 = r[1].y, m22 = r[2].z;
+    const T tr = m00 + m11 + m22;
+    quat<T> q(uninit);
+    if (tr >= m00 && tr >= m11 && tr >= m22) {
+        const T s = std::sqrt(T(1) + tr);  // 2w
+        const T k = T(0.5) / s;
+        q = quat<T>::from_xyzw((r[1].z - r[2].y) * k, (r[2].x - r[0].z) * k, (r[0].y - r[1].x) * k, s * T(0.5));
+    } else if (m00 >= m11 && m00 >= m22) {
+        const T s = std::sqrt((T(1) + m00) - (m11 + m22));  // 2x
+        const T k = T(0.5) / s;
+        q = quat<T>::from_xyzw(s * T(0.5), (r[1].x + r[0].y) * k, (r[2].x + r[0].z) * k, (r[1].z - r[2].y) * k);
+    } else if (m11 >= m22) {
+        const T s = std::sqrt((T(1) + m11) - (m00 + m22));  // 2y
+        const T k = T(0.5) / s;
+        q = quat<T>::from_xyzw((r[1].x + r[0].y) * k, s * T(0.5), (r[2].y + r[1].z) * k, (r[2].x - r[0].z) * k);
+    } else {
+        const T s = std::sqrt((T(1) + m22) - (m00 + m11));  // 2z
+        const T k = T(0.5) / s;
+        q = quat<T>::from_xyzw((r[2].x + r[0].z) * k, (r[2].y + r[1].z) * k, s * T(0.5), (r[0].y - r[1].x) * k);
+    }
+    return q.w < T(0) ? -q : q;
+}
+
+/// `to_quat` of the linear part of a 4x4 rotation (translation and last row ignored).
+template <class T>
+[[nodiscard]] XFORM_HD inline quat<T> to_quat(const mat4<T>& m) noexcept {
+    return to_quat(linear_part(m));
+}
+
+// ---- rotation-matrix analysis --------------------------------------------------------------------
+
+/// True when r is a proper rotation to within tol_eps epsilons: every entry of R^T R - I is at
+/// most tol_eps * eps in magnitude and det(R) > 0. NaN or infinity gives false.
+template <class T>
+[[nodiscard]] XFORM_HD inline bool is_rotation(const mat3<T>& r, type_identity_t<T> tol_eps = 16) noexcept {
+    const T tol = tol_eps * std::numeric_limits<T>::epsilon();
+    const mat3<T> p = transpose(r) * r;
+    const T e = max_abs(p - mat3<T>::identity());
+    return e <= tol && determinant(r) > T(0);
+}
+
+/// Rotation angle of r in [0, pi], through the Shepperd quaternion: 2 atan2(|v|, |w|); accurate
+/// near 0 and at pi, unlike acos((tr - 1) / 2). Assumes a rotation.
+template <class T>
+[[nodiscard]] XFORM_HD inline T rotation_angle(const mat3<T>& r) noexcept {
+    return angle(to_quat(r));
+}
+
+/// The unit rotation axis of r (slide 37: the real eigenvector, r * axis == axis), oriented so
+/// that the rotation is by rotation_angle(r) in [0, pi] about it. The identity has no axis and
+/// gives (1, 0, 0); at exactly pi both signs are valid and the one from the Shepperd quaternion
+/// is returned. Assumes a rotation.
+template <class T>
+[[nodiscard]] XFORM_HD inline vec3<T> rotation_axis(const mat3<T>& r) noexcept {
+    return axis(to_quat(r));
+}
+
+// ---- axis-angle ---------------------------------------------------------------------------------
+
+/// The quaternion of the rotation by `angle` radians about `unit_axis`:
+/// (sin(angle/2) unit_axis, cos(angle/2)). A non-unit axis gives a non-unit quaternion (scaled by
+/// |axis|); a zero axis gives (0, 0, 0, cos(angle/2)). Any angle, beyond 2 pi included.
+template <class T>
+[[nodiscard]] XFORM_HD inline quat<T> quat_from_axis_angle(const vec3<T>& unit_axis, type_identity_t<T> angle) noexcept {
+    const T h = angle * T(0.5);
+    return quat<T>(unit_axis * std::sin(h), std::cos(h));
+}
+
+/// The rotation matrix by `angle` about `unit_axis` (slide 30):
+/// I + sin(angle) (a x) + (1 - cos(angle)) (a x)^2, with 1 - cos = 2 sin^2(angle/2) and
+/// sin = 2 sin(angle/2) cos(angle/2), so small angles keep full relative accuracy.
+/// Precondition as for `quat_from_axis_angle`: a non-unit axis gives a non-rotation.
+template <class T>
+[[nodiscard]] XFORM_HD inline mat3<T> mat3_from_axis_angle(const vec3<T>& unit_axis, type_identity_t<T> angle) noexcept {
+    const T h = angle * T(0.5);
+    return detail::mat3_from_unit_quat(unit_axis * std::sin(h), std::cos(h));
+}
+
+/// Axis and angle of q: angle(q) in [0, pi] and axis(q) (the sign of w folded in). A rotation by
+/// zero gives axis (1, 0, 0), angle 0. Right for non-unit q. NaN gives NaN.
+template <class T>
+[[nodiscard]] XFORM_HD inline axis_angle<T> to_axis_angle(const quat<T>& q) noexcept {
+    return {axis(q), angle(q)};
+}
+
+/// Axis and angle of a rotation matrix, through the Shepperd quaternion (robust near 0 and pi).
+/// Assumes a rotation.
+template <class T>
+[[nodiscard]] XFORM_HD inline axis_angle<T> to_axis_angle(const mat3<T>& r) noexcept {
+    return to_axis_angle(to_quat(r));
+}
+
+/// Rotates v by `angle` about `unit_axis` directly by Rodrigues' formula (slide 22):
+/// v cos + (a x v) sin + a (a . v)(1 - cos), with 1 - cos = 2 sin^2(angle/2).
+template <class T>
+[[nodiscard]] XFORM_HD inline vec3<T> rotate_axis_angle(const vec3<T>& unit_axis, type_identity_t<T> angle,
+                                                        const vec3<T>& v) noexcept {
+    const T h = std::sin(angle * T(0.5));
+    const T one_minus_cos = T(2) * h * h;
+    return v * std::cos(angle) + cross(unit_axis, v) * std::sin(angle) + unit_axis * (dot(unit_axis, v) * one_minus_cos);
+}
+
+// ---- exponential map ------------------------------------------------------------------------------
+
+namespace detail {
+// (sin(theta/2) / theta, cos(theta/2)) for theta = |r| >= 0, without underflow: when theta/2
+// underflows to 0 the first is the limit 1/2, so a denormal r gives (r/2, 1), not the identity.
+template <class T>
+struct half_angle {
+    T k;  // sin(theta/2) / theta
+    T c;  // cos(theta/2)
+};
+template <class T>
+XFORM_HD inline half_angle<T> exp_coefficients(T theta) noexcept {
+    const T h = theta * T(0.5);
+    if (h == T(0)) return {T(0.5), T(1)};
+    return {std::sin(h) / theta, std::cos(h)};
+}
+} // namespace detail
+
+/// The unit quaternion of the rotation vector r (the exponential map):
+/// (sin(theta/2) / theta * r, cos(theta/2)) with theta = |r| from a scaled norm, so neither
+/// denormal nor huge r under- or overflows; r == 0 and denormal r give (r/2, 1). Any theta,
+/// beyond 2 pi included. |r| beyond the largest finite T, or NaN, gives NaN.
+template <class T>
+[[nodiscard]] XFORM_HD inline quat<T> quat_from_rotation_vector(const vec3<T>& r) noexcept {
+    const detail::half_angle<T> e = detail::exp_coefficients(length(r));
+    return quat<T>(r * e.k, e.c);
+}
+
+/// The rotation matrix of the rotation vector r: Rodrigues' formula (slide 30) with
+/// 1 - cos(theta) = 2 sin^2(theta/2), through the half-angle quaternion; same edges as
+/// `quat_from_rotation_vector` (r == 0 gives the identity).
+template <class T>
+[[nodiscard]] XFORM_HD inline mat3<T> mat3_from_rotation_vector(const vec3<T>& r) noexcept {
+    const detail::half_angle<T> e = detail::exp_coefficients(length(r));
+    return detail::mat3_from_unit_quat(r * e.k, e.c);
+}
+
+/// The rotation vector of q (the log map), angle in [0, pi]: with q made canonical (w >= 0, and
+/// at w == 0 the first non-zero of x, y, z positive), 2 atan2(|v|, w) * v / |v|. Exact at 0 and
+/// at pi, right for non-unit q; tiny angles keep full relative accuracy. The zero quaternion
+/// and the identity give (0, 0, 0); NaN gives NaN.
+template <class T>
+[[nodiscard]] XFORM_HD inline vec3<T> rotation_vector(const quat<T>& q0) noexcept {
+    const quat<T> q = canonical(q0);
+    const vec3<T> v = q.vec();
+    const T n = length(v);
+    if (n == T(0)) return vec3<T>();  // identity or zero quaternion (+0 components)
+    const T theta = T(2) * std::atan2(n, q.w);
+    return v * (theta / n);
+}
+
+/// The rotation vector of a rotation matrix (the log map), through the Shepperd quaternion and
+/// `rotation_vector(quat)`: about 4.5 eps everywhere, exactly pi included (unlike the lecture's
+/// theta / (2 sin theta) (R - R^T) with theta = acos((tr R - 1) / 2), which loses sqrt(eps) near 0
+/// and fails near pi). Assumes a rotation.
+template <class T>
+[[nodiscard]] XFORM_HD inline vec3<T> rotation_vector(const mat3<T>& r) noexcept {
+    return rotation_vector(to_quat(r));
+}
+
+XFORM_NAMESPACE_END
+
+#endif // XFORM_ROTATION_HPP
