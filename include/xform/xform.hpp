@@ -33,6 +33,9 @@
 #include "mat.hpp"
 #include "quat.hpp"
 #include "rotation.hpp"
+#include "inverse.hpp"
+#include "affine.hpp"
+#include "projection.hpp"
 #include "io.hpp"
 
 #endif // XFORM_XFORM_HPP
