@@ -1,0 +1,107 @@
+# ctest cases beyond the GoogleTest conformance suite, included from tests/CMakeLists.txt:
+#
+#   standalone.headers        every public header <xform/*.hpp> compiles on its own (one
+#                             generated TU per header, with the project's warnings as errors)
+#   standalone.no_exceptions  all public headers in one TU built with -fno-exceptions
+#   policy.fast_math_warning  -ffast-math makes <xform/xform.hpp> print xform's warning
+#   packaging.install         cmake --install, then find_package(xform CONFIG) from a consumer
+#   packaging.subdir          a consumer through add_subdirectory
+#   packaging.subdir_conformance  the conformance suite through add_subdirectory + XFORM_BUILD_TESTS
+#
+# The standalone objects are EXCLUDE_FROM_ALL: their ctest cases build them (so a broken header
+# shows up as a failed case with the compiler's message, not as a broken build for everyone).
+# The public headers are globbed with CONFIGURE_DEPENDS, so headers added later are covered.
+
+set(XFORM_EXTRA_BINARY_DIR "${CMAKE_CURRENT_BINARY_DIR}/extra")
+set(XFORM_GNU_LIKE OFF)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    set(XFORM_GNU_LIKE ON)
+endif()
+
+# ---- standalone: each public header on its own ------------------------------------------------
+file(GLOB XFORM_PUBLIC_HEADERS CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/include/xform/*.hpp")
+list(SORT XFORM_PUBLIC_HEADERS)
+
+# Headers that need a third-party library beside the standard library.
+set(XFORM_GLM_HEADERS glm.hpp)
+
+set(xform_plain_tus)
+set(xform_glm_tus)
+set(XFORM_INCLUDES "")
+foreach(header IN LISTS XFORM_PUBLIC_HEADERS)
+    get_filename_component(hname "${header}" NAME)
+    get_filename_component(hbase "${header}" NAME_WE)
+    set(XFORM_HEADER "xform/${hname}")
+    set(tu "${XFORM_EXTRA_BINARY_DIR}/standalone/header_${hbase}.cpp")
+    configure_file("${CMAKE_CURRENT_SOURCE_DIR}/standalone/header.cpp.in" "${tu}" @ONLY)
+    string(APPEND XFORM_INCLUDES "#include <xform/${hname}>\n")
+    if(hname IN_LIST XFORM_GLM_HEADERS)
+        list(APPEND xform_glm_tus "${tu}")
+    else()
+        list(APPEND xform_plain_tus "${tu}")
+    endif()
+endforeach()
+
+set(xform_standalone_targets)
+if(xform_plain_tus)
+    add_library(xform_standalone_headers OBJECT EXCLUDE_FROM_ALL ${xform_plain_tus})
+    target_link_libraries(xform_standalone_headers PRIVATE xform::xform xform_warnings)
+    list(APPEND xform_standalone_targets xform_standalone_headers)
+endif()
+if(xform_glm_tus)
+    # GLM's include directory only where a header needs it, so that no other header can lean on it.
+    add_library(xform_standalone_glm_headers OBJECT EXCLUDE_FROM_ALL ${xform_glm_tus})
+    target_link_libraries(xform_standalone_glm_headers PRIVATE xform::xform glm::glm xform_warnings)
+    list(APPEND xform_standalone_targets xform_standalone_glm_headers)
+endif()
+if(xform_standalone_targets)
+    add_test(NAME standalone.headers
+        COMMAND "${CMAKE_COMMAND}" --build "${CMAKE_BINARY_DIR}" --config $<CONFIG> --target ${xform_standalone_targets})
+    set_tests_properties(standalone.headers PROPERTIES LABELS standalone RESOURCE_LOCK xform_build_tree)
+endif()
+
+# ---- standalone: -fno-exceptions ---------------------------------------------------------------
+if(XFORM_GNU_LIKE AND XFORM_PUBLIC_HEADERS)
+    configure_file("${CMAKE_CURRENT_SOURCE_DIR}/standalone/all_headers.cpp.in"
+        "${XFORM_EXTRA_BINARY_DIR}/standalone/all_headers_no_exceptions.cpp" @ONLY)
+    add_library(xform_no_exceptions OBJECT EXCLUDE_FROM_ALL
+        "${XFORM_EXTRA_BINARY_DIR}/standalone/all_headers_no_exceptions.cpp")
+    target_link_libraries(xform_no_exceptions PRIVATE xform::xform glm::glm xform_warnings)
+    target_compile_options(xform_no_exceptions PRIVATE -fno-exceptions)
+    add_test(NAME standalone.no_exceptions
+        COMMAND "${CMAKE_COMMAND}" --build "${CMAKE_BINARY_DIR}" --config $<CONFIG> --target xform_no_exceptions)
+    set_tests_properties(standalone.no_exceptions PROPERTIES LABELS standalone RESOURCE_LOCK xform_build_tree)
+endif()
+
+# ---- policy: the fast-math warning -------------------------------------------------------------
+if(XFORM_GNU_LIKE)
+    if(CMAKE_CXX_STANDARD)
+        set(xform_std "c++${CMAKE_CXX_STANDARD}")
+    else()
+        set(xform_std "c++17")
+    endif()
+    add_test(NAME policy.fast_math_warning
+        COMMAND "${CMAKE_COMMAND}" "-DCXX=${CMAKE_CXX_COMPILER}" "-DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include"
+                "-DSTD=${xform_std}" "-DWORK_DIR=${XFORM_EXTRA_BINARY_DIR}/policy"
+                -P "${CMAKE_CURRENT_SOURCE_DIR}/standalone/check_fast_math.cmake")
+    set_tests_properties(policy.fast_math_warning PROPERTIES LABELS policy)
+endif()
+
+# ---- packaging: install + find_package, and add_subdirectory -----------------------------------
+if(XFORM_TEST_PACKAGING)
+    if(CMAKE_BUILD_TYPE)
+        string(TOUPPER "${CMAKE_BUILD_TYPE}" xform_cfg_upper)
+        set(XFORM_CXX_FLAGS_CONFIG "${CMAKE_CXX_FLAGS_${xform_cfg_upper}}")
+    endif()
+    set(xform_settings "${XFORM_EXTRA_BINARY_DIR}/packaging/settings.cmake")
+    configure_file("${CMAKE_CURRENT_SOURCE_DIR}/packaging/settings.cmake.in" "${xform_settings}" @ONLY)
+
+    foreach(case install subdir subdir_conformance)
+        add_test(NAME packaging.${case}
+            COMMAND "${CMAKE_COMMAND}" "-DSETTINGS=${xform_settings}" -DCONFIG=$<CONFIG>
+                    "-DWORK_DIR=${XFORM_EXTRA_BINARY_DIR}/packaging/${case}"
+                    -P "${CMAKE_CURRENT_SOURCE_DIR}/packaging/${case}.cmake")
+        set_tests_properties(packaging.${case} PROPERTIES LABELS packaging TIMEOUT 900
+            SKIP_REGULAR_EXPRESSION "XFORM_SKIP:")
+    endforeach()
+endif()
