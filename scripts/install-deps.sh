@@ -29,7 +29,8 @@ fi
 
 missing=()
 for p in "${packages[@]}"; do
-    if ! dpkg -s "$p" 2>/dev/null | grep -q '^Status: install ok installed'; then
+    status=$(dpkg -s "$p" 2>/dev/null || true)
+    if [[ $status != *"Status: install ok installed"* ]]; then
         missing+=("$p")
     fi
 done
