@@ -1,1 +1,52 @@
-# Benchmarks: see bench/README or the top-level README.
+# xform benchmarks: xform beside GLM on identical seeded inputs (Google Benchmark).
+#
+# Three binaries from the same sources, with the same compiler and flags; only the adapter in
+# impl/ differs:
+#   bench_xform      xform
+#   bench_glm        GLM plain
+#   bench_glm_simd   GLM with GLM_FORCE_INTRINSICS + GLM_FORCE_DEFAULT_ALIGNED_GENTYPES (a binary
+#                    of its own: the switches change GLM's types, so mixing would break the ODR)
+# Benchmark names are `<op>/<impl>`; scripts/bench_table.py pairs them. scripts/bench.sh is the
+# README's bench command (build, demo, run, table).
+find_package(benchmark REQUIRED)
+find_package(glm REQUIRED CONFIG)
+
+set(XFORM_BENCH_OPT_FLAGS "-O2 -march=native" CACHE STRING
+    "Optimization and target flags of every benchmark binary (the same for all implementations)")
+separate_arguments(_xform_bench_opts UNIX_COMMAND "${XFORM_BENCH_OPT_FLAGS}")
+
+if(NOT CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo|MinSizeRel)$")
+    message(WARNING "xform benchmarks: CMAKE_BUILD_TYPE is '${CMAKE_BUILD_TYPE}'; use Release "
+                    "(without NDEBUG, xform's precondition checks are compiled in)")
+endif()
+
+# What the binaries print as their flags: the compile line's own flags, in order.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _xform_bt)
+set(XFORM_BENCH_FLAGS_STRING "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_xform_bt}} ${XFORM_BENCH_OPT_FLAGS}")
+string(REGEX REPLACE "  +" " " XFORM_BENCH_FLAGS_STRING "${XFORM_BENCH_FLAGS_STRING}")
+string(STRIP "${XFORM_BENCH_FLAGS_STRING}" XFORM_BENCH_FLAGS_STRING)
+set(XFORM_BENCH_COMPILER_STRING "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} (${CMAKE_CXX_COMPILER})")
+configure_file(xform_bench_config.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/xform_bench_config.hpp @ONLY)
+
+set(_xform_bench_sources bench_main.cpp bench_core.cpp)
+set(_xform_bench_has_rotation 0)
+if(EXISTS ${PROJECT_SOURCE_DIR}/include/xform/rotation.hpp)
+    list(APPEND _xform_bench_sources bench_rotation.cpp)
+    set(_xform_bench_has_rotation 1)
+endif()
+
+function(xform_add_benchmark name impl)
+    add_executable(${name} ${_xform_bench_sources})
+    target_link_libraries(${name} PRIVATE xform::xform glm::glm benchmark::benchmark xform_warnings)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+    target_compile_options(${name} PRIVATE ${_xform_bench_opts})
+    target_compile_definitions(${name} PRIVATE XFORM_BENCH_IMPL_${impl}=1
+                               XFORM_BENCH_HAS_ROTATION=${_xform_bench_has_rotation})
+endfunction()
+
+xform_add_benchmark(bench_xform XFORM)
+xform_add_benchmark(bench_glm GLM)
+xform_add_benchmark(bench_glm_simd GLM_SIMD)
+target_compile_definitions(bench_glm_simd PRIVATE GLM_FORCE_INTRINSICS GLM_FORCE_DEFAULT_ALIGNED_GENTYPES)
+
+add_custom_target(xform_benchmarks DEPENDS bench_xform bench_glm bench_glm_simd)

@@ -1,0 +1,513 @@
+// xform benchmarks: the harness every benchmark binary shares.
+//
+// Three binaries (bench_xform, bench_glm, bench_glm_simd) are compiled from the same sources
+// with the same compiler and flags; only the adapter in bench/impl/ differs (chosen by
+// XFORM_BENCH_IMPL_*). So the inputs, the timed loops and the checks are identical:
+//
+//  * Inputs are generated here, in double from one seeded generator (splitmix64, seed kSeed,
+//    one stream per op), rounded to float plain structs, then converted to each library's types.
+//  * Each op has a pool of pool_blocks() (default 64) blocks of kBlock = 1024 items: 65536
+//    inputs. Before each pass of the timed loop the next block is copied (untimed) into a
+//    working buffer, so the timed code always reads cache-hot inputs but never sees the same
+//    1024 items twice within 64 passes. The branch predictor cannot learn them: measured here, a
+//    pool of ~7000 items that repeats is still learned (xform's mat3 -> quat: 6.8 ns per item
+//    instead of 23), and the times level off from ~50000 items on.
+//  * Each pass is timed by the steady clock (manual time, less the clock's own overhead), so
+//    the copies stay out of the measurement; reported times are CPU-independent wall time of
+//    the timed code.
+//  * Outputs are poisoned (all bits set, a NaN) before each pass and checked after timing: every
+//    output of the last pass must have been written and be finite, or the benchmark reports an
+//    error. The checksum (and its scale) of the op over its whole pool is reported as counters,
+//    so scripts/bench_table.py can compare the implementations.
+//  * The timed loop of each op is one noinline (and, for GCC, noclone) function, so the code
+//    generated for it depends only on the op and the compiler, not on the surrounding harness.
+//  * Throughput: out[i] = f(a[i], b[i]) over independent items. Latency: acc = f(acc, a[i]), a
+//    dependent chain. Both report the time per item (counters per_item and items_per_second).
+#ifndef XFORM_BENCH_COMMON_HPP
+#define XFORM_BENCH_COMMON_HPP
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
+
+#if defined(__clang__)
+#define XFORM_BENCH_NOINLINE __attribute__((noinline))
+#elif defined(__GNUC__)
+#define XFORM_BENCH_NOINLINE __attribute__((noinline, noclone))
+#else
+#define XFORM_BENCH_NOINLINE
+#endif
+
+namespace bench {
+
+/// The master seed; every op derives its own stream from it and the op's name.
+inline constexpr std::uint64_t kSeed = 20240601u;
+/// Items per pass of the timed loop.
+inline constexpr std::size_t kBlock = 1024;
+
+// ---- plain data: what the generators produce and what the checks read ----------------------
+
+struct v3 { float x, y, z; };
+struct v4 { float x, y, z, w; };
+struct q4 { float x, y, z, w; };        // x, y, z, w (vector part, then scalar)
+struct m3 { float c[3][3]; };           // c[column][row]
+struct m4 { float c[4][4]; };           // c[column][row]
+struct rv3 { float x, y, z; };          // a rotation vector: axis * angle (radians)
+
+// ---- generator ------------------------------------------------------------------------------
+
+/// splitmix64: tiny, fast, and the same everywhere (no std distribution, whose results are
+/// implementation-defined).
+struct rng {
+    std::uint64_t s;
+    std::uint64_t next() noexcept {
+        std::uint64_t z = (s += 0x9e3779b97f4a7c15ull);
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+        return z ^ (z >> 31);
+    }
+    /// Uniform in the open interval (lo, hi).
+    double uniform(double lo, double hi) noexcept {
+        const double u = (static_cast<double>(next() >> 11) + 0.5) * 0x1p-53;
+        return lo + (hi - lo) * u;
+    }
+};
+
+/// The generator for one op: the master seed mixed with the op name (FNV-1a).
+inline rng rng_for(const char* op) noexcept {
+    std::uint64_t h = 0xcbf29ce484222325ull;
+    for (const char* p = op; *p; ++p) h = (h ^ static_cast<unsigned char>(*p)) * 0x100000001b3ull;
+    return rng{h ^ (kSeed * 0x9e3779b97f4a7c15ull)};
+}
+
+struct dq { double x, y, z, w; };
+
+/// Uniformly distributed unit quaternion (rejection in the 4-ball), with w >= 0 if canonical.
+inline dq gen_unit_quat_d(rng& r, bool canonical) noexcept {
+    for (;;) {
+        const double x = r.uniform(-1, 1), y = r.uniform(-1, 1), z = r.uniform(-1, 1), w = r.uniform(-1, 1);
+        const double n2 = x * x + y * y + z * z + w * w;
+        if (n2 > 1 || n2 < 1e-4) continue;
+        const double s = (canonical && w < 0 ? -1.0 : 1.0) / std::sqrt(n2);
+        return {x * s, y * s, z * s, w * s};
+    }
+}
+inline float f(double d) noexcept { return static_cast<float>(d); }
+
+inline q4 gen_unit_quat(rng& r) noexcept {
+    const dq q = gen_unit_quat_d(r, false);
+    return {f(q.x), f(q.y), f(q.z), f(q.w)};
+}
+/// Unit quaternion with w >= 0 (the form every library returns from its own conversions).
+inline q4 gen_canonical_quat(rng& r) noexcept {
+    const dq q = gen_unit_quat_d(r, true);
+    return {f(q.x), f(q.y), f(q.z), f(q.w)};
+}
+/// A non-unit quaternion: a random direction with norm in (0.5, 2).
+inline q4 gen_nonunit_quat(rng& r) noexcept {
+    const dq q = gen_unit_quat_d(r, false);
+    const double s = r.uniform(0.5, 2.0);
+    return {f(q.x * s), f(q.y * s), f(q.z * s), f(q.w * s)};
+}
+inline v3 gen_vec3(rng& r) noexcept { return {f(r.uniform(-1, 1)), f(r.uniform(-1, 1)), f(r.uniform(-1, 1))}; }
+inline v4 gen_vec4(rng& r) noexcept {
+    return {f(r.uniform(-1, 1)), f(r.uniform(-1, 1)), f(r.uniform(-1, 1)), f(r.uniform(-1, 1))};
+}
+
+/// Rotation matrix of a unit quaternion, in double (column-major: R[c][r]).
+inline void rotation_matrix_d(const dq& q, double R[3][3]) noexcept {
+    const double n2 = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
+    const double s = n2 > 0 ? 2.0 / n2 : 0.0;
+    const double xx = q.x * q.x * s, yy = q.y * q.y * s, zz = q.z * q.z * s;
+    const double xy = q.x * q.y * s, xz = q.x * q.z * s, yz = q.y * q.z * s;
+    const double wx = q.w * q.x * s, wy = q.w * q.y * s, wz = q.w * q.z * s;
+    R[0][0] = 1 - yy - zz; R[0][1] = xy + wz;     R[0][2] = xz - wy;
+    R[1][0] = xy - wz;     R[1][1] = 1 - xx - zz; R[1][2] = yz + wx;
+    R[2][0] = xz + wy;     R[2][1] = yz - wx;     R[2][2] = 1 - xx - yy;
+}
+
+/// A random rotation matrix (from a uniform unit quaternion, computed in double).
+inline m3 gen_rotation_mat3(rng& r) noexcept {
+    double R[3][3];
+    rotation_matrix_d(gen_unit_quat_d(r, false), R);
+    m3 m{};
+    for (int c = 0; c < 3; ++c)
+        for (int k = 0; k < 3; ++k) m.c[c][k] = f(R[c][k]);
+    return m;
+}
+/// A random rigid transform: rotation, translation in (-1, 1)^3, last row (0, 0, 0, 1). Products
+/// of these stay bounded, so a dependent chain of 1024 of them stays finite.
+inline m4 gen_rigid_mat4(rng& r) noexcept {
+    double R[3][3];
+    rotation_matrix_d(gen_unit_quat_d(r, false), R);
+    m4 m{};
+    for (int c = 0; c < 3; ++c) {
+        for (int k = 0; k < 3; ++k) m.c[c][k] = f(R[c][k]);
+        m.c[c][3] = 0.0f;
+    }
+    for (int k = 0; k < 3; ++k) m.c[3][k] = f(r.uniform(-1, 1));
+    m.c[3][3] = 1.0f;
+    return m;
+}
+/// A random rotation vector: uniform direction, angle uniform in (0, pi).
+inline v3 gen_rotvec(rng& r) noexcept {
+    for (;;) {
+        const double x = r.uniform(-1, 1), y = r.uniform(-1, 1), z = r.uniform(-1, 1);
+        const double n2 = x * x + y * y + z * z;
+        if (n2 > 1 || n2 < 1e-4) continue;
+        const double s = r.uniform(0, 3.141592653589793) / std::sqrt(n2);
+        return {f(x * s), f(y * s), f(z * s)};
+    }
+}
+
+// ---- checks ---------------------------------------------------------------------------------
+
+/// A checksum of outputs: sum of (k + 1) * component k over every item (in double), and the
+/// same sum of absolute values (its scale, for a relative comparison between implementations).
+/// Quaternion results of conversions are compared as rotations (sign-free): through their
+/// rotation matrix; rotation vectors likewise (so r and r - 2 pi r/|r| agree).
+struct checksum {
+    double sum = 0, scale = 0;
+    bool finite = true;
+    void add(const float* p, int n) noexcept {
+        for (int k = 0; k < n; ++k) {
+            if (!std::isfinite(p[k])) finite = false;
+            sum += (k + 1) * static_cast<double>(p[k]);
+            scale += (k + 1) * std::fabs(static_cast<double>(p[k]));
+        }
+    }
+    void add_d(const double* p, int n) noexcept {
+        for (int k = 0; k < n; ++k) {
+            if (!std::isfinite(p[k])) finite = false;
+            sum += (k + 1) * p[k];
+            scale += (k + 1) * std::fabs(p[k]);
+        }
+    }
+};
+
+inline void check_add(checksum& c, const v3& v) noexcept { c.add(&v.x, 3); }
+inline void check_add(checksum& c, const v4& v) noexcept { c.add(&v.x, 4); }
+inline void check_add(checksum& c, const m3& m) noexcept { c.add(&m.c[0][0], 9); }
+inline void check_add(checksum& c, const m4& m) noexcept { c.add(&m.c[0][0], 16); }
+/// Quaternions: the raw components (products and normalizations are sign-deterministic).
+inline void check_add(checksum& c, const q4& q) noexcept { c.add(&q.x, 4); }
+
+/// A quaternion compared as a rotation (conversions may return q or -q).
+struct rotq4 { q4 q; };
+inline void check_add(checksum& c, const rotq4& r) noexcept {
+    const float comps[4] = {r.q.x, r.q.y, r.q.z, r.q.w};
+    bool ok = true;
+    for (float v : comps) ok = ok && std::isfinite(v);
+    if (!ok) {
+        c.finite = false;
+        return;
+    }
+    double R[3][3];
+    rotation_matrix_d({r.q.x, r.q.y, r.q.z, r.q.w}, R);
+    c.add_d(&R[0][0], 9);
+}
+/// A rotation vector compared as a rotation (Rodrigues, in double).
+inline void check_add(checksum& c, const rv3& r) noexcept {
+    if (!(std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.z))) {
+        c.finite = false;
+        return;
+    }
+    const double x = r.x, y = r.y, z = r.z;
+    const double t = std::sqrt(x * x + y * y + z * z);
+    const double h = 0.5 * t;
+    const double s = t > 0 ? std::sin(h) / t : 0.5;
+    double R[3][3];
+    rotation_matrix_d({x * s, y * s, z * s, std::cos(h)}, R);
+    c.add_d(&R[0][0], 9);
+}
+
+// ---- timed loops: one noinline function per op and shape --------------------------------
+
+template <class A, class B, class O, class F>
+XFORM_BENCH_NOINLINE void map2(const A* __restrict a, const B* __restrict b, O* __restrict o, std::size_t n, F fn) {
+    for (std::size_t i = 0; i < n; ++i) o[i] = fn(a[i], b[i]);
+}
+template <class A, class O, class F>
+XFORM_BENCH_NOINLINE void map1(const A* __restrict a, O* __restrict o, std::size_t n, F fn) {
+    for (std::size_t i = 0; i < n; ++i) o[i] = fn(a[i]);
+}
+/// One fixed left operand (e.g. a matrix) applied to n items.
+template <class M, class A, class O, class F>
+XFORM_BENCH_NOINLINE void map_fixed(M m, const A* __restrict a, O* __restrict o, std::size_t n, F fn) {
+    for (std::size_t i = 0; i < n; ++i) o[i] = fn(m, a[i]);
+}
+/// A dependent chain: acc = fn(acc, a[i]).
+template <class Acc, class A, class F>
+XFORM_BENCH_NOINLINE Acc chain(Acc acc, const A* __restrict a, std::size_t n, F fn) {
+    for (std::size_t i = 0; i < n; ++i) acc = fn(acc, a[i]);
+    return acc;
+}
+
+// ---- harness ------------------------------------------------------------------------------
+
+/// Clears the upper halves of the AVX registers after setup code, so that SSE code in libm
+/// (or in the timed loop) does not pay the dirty-upper-state penalty.
+inline void clear_avx_upper() noexcept {
+#if defined(__AVX__)
+    _mm256_zeroupper();
+#endif
+}
+
+/// Blocks of kBlock items in each op's source pool (default 64: 65536 items; --pool_blocks=N).
+std::size_t& pool_blocks() noexcept;
+/// The cost of one clock read, subtracted from each timed pass (measured at startup).
+double timer_overhead_s() noexcept;
+
+template <class T>
+void poison(T* p, std::size_t n) noexcept {
+    std::memset(static_cast<void*>(p), 0xff, n * sizeof(T));
+}
+
+template <class Pod, class Gen, class ToImpl>
+auto generate(rng& r, std::size_t n, Gen gen, ToImpl to_impl) {
+    using T = decltype(to_impl(std::declval<const Pod&>()));
+    std::vector<T> out;
+    out.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) out.push_back(to_impl(gen(r)));
+    return out;
+}
+
+/// What the timed loop measured: passes run, and passes the OS interrupted.
+struct pass_stats {
+    std::size_t passes = 0, interrupted = 0;
+};
+
+/// The timed loop shared by every benchmark. Each pass: (untimed) `refresh(k)` copies source
+/// block k of the op's pool into the working buffers (hot in L1/L2) and poisons the working
+/// outputs; then (timed, by the steady clock, less its own overhead) `run()` processes the
+/// working block. So the inputs are always cache-hot but never the same sequence twice within
+/// pool_blocks() passes: the branch predictor cannot learn them.
+///
+/// A pass that takes more than 3 times the fastest pass so far plus 50 us was interrupted (the
+/// OS ran something else: on a shared machine, another job); its time is replaced by the mean of
+/// the uninterrupted passes so far, and the fraction of such passes is reported (counter
+/// `interrupted`). Wall time is used because CPU-time clocks cost a system call per read.
+template <class Refresh, class Run>
+pass_stats timed_passes(benchmark::State& st, std::size_t nb, Refresh refresh, Run run) {
+    using clock = std::chrono::steady_clock;
+    const double overhead = timer_overhead_s();
+    pass_stats ps;
+    double fastest = 1e300, accepted_sum = 0;
+    std::size_t accepted = 0;
+    for (auto _ : st) {
+        refresh(ps.passes % nb);
+        clear_avx_upper();
+        const clock::time_point t0 = clock::now();
+        run();
+        benchmark::ClobberMemory();
+        const clock::time_point t1 = clock::now();
+        double t = std::chrono::duration<double>(t1 - t0).count() - overhead;
+        if (t < 0) t = 0;
+        if (accepted > 0 && t > 3 * fastest + 50e-6) {
+            ++ps.interrupted;
+            t = accepted_sum / static_cast<double>(accepted);
+        } else {
+            if (t < fastest) fastest = t;
+            accepted_sum += t;
+            ++accepted;
+        }
+        st.SetIterationTime(t);
+        ++ps.passes;
+    }
+    return ps;
+}
+
+/// Reports the per-item time and the output checks: `last` is the check of the working outputs
+/// of the final timed pass (poisoned before it, so every output must have been written and be
+/// finite), `all` the checksum of the op over its whole pool (the same for every run).
+inline void finish(benchmark::State& st, const pass_stats& ps, const checksum& last, const checksum& all) {
+    const std::size_t passes = ps.passes;
+    const double items = static_cast<double>(passes * kBlock);
+    st.SetItemsProcessed(static_cast<std::int64_t>(passes * kBlock));
+    // Seconds (timed) per item; the console shows it with its unit, e.g. per_item=2.9ns.
+    st.counters["per_item"] = benchmark::Counter(items, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    st.counters["checksum"] = benchmark::Counter(all.sum);
+    st.counters["chk_scale"] = benchmark::Counter(all.scale);
+    st.counters["interrupted"] =
+        benchmark::Counter(passes ? static_cast<double>(ps.interrupted) / static_cast<double>(passes) : 0.0);
+    if (passes > 0 && !last.finite) st.SkipWithError("timed outputs not finite: poison left unwritten, or NaN/inf computed");
+    else if (!all.finite) st.SkipWithError("outputs over the pool not finite (NaN/inf computed)");
+}
+
+/// How an output is checked: as its components, or as the rotation it stands for.
+struct as_is {
+    template <class Pod>
+    const Pod& operator()(const Pod& p) const noexcept { return p; }
+};
+struct as_rotation {
+    rotq4 operator()(const q4& q) const noexcept { return {q}; }
+    rv3 operator()(const v3& v) const noexcept { return {v.x, v.y, v.z}; }
+};
+
+template <class O, class ToPod, class Wrap>
+checksum check_outputs(const O* o, std::size_t n, ToPod to_pod, Wrap wrap) {
+    checksum c;
+    for (std::size_t i = 0; i < n; ++i) check_add(c, wrap(to_pod(o[i])));
+    return c;
+}
+
+/// Throughput of out = fn(a, b) over independent items.
+/// ga, gb: generators of plain data; to_impl / to_pod convert; wrap adapts outputs for the check.
+template <class ToImpl, class ToPod, class Wrap, class GA, class GB, class F>
+void run_map2(benchmark::State& st, const char* op, GA ga, GB gb, F fn, ToImpl to_impl, ToPod to_pod, Wrap wrap) {
+    using PA = decltype(ga(std::declval<rng&>()));
+    using PB = decltype(gb(std::declval<rng&>()));
+    using A = decltype(to_impl(std::declval<const PA&>()));
+    using B = decltype(to_impl(std::declval<const PB&>()));
+    using O = decltype(fn(std::declval<const A&>(), std::declval<const B&>()));
+    const std::size_t nb = pool_blocks(), n = nb * kBlock;
+    // The pool and its checksum, made once per process (per op: F is the op's own type).
+    static const auto pool = [&] {
+        rng r = rng_for(op);
+        auto a = generate<PA>(r, n, ga, to_impl);
+        auto b = generate<PB>(r, n, gb, to_impl);
+        std::vector<O> o(n);
+        poison(o.data(), n);
+        for (std::size_t k = 0; k < nb; ++k) map2(a.data() + k * kBlock, b.data() + k * kBlock, o.data() + k * kBlock, kBlock, fn);
+        return std::make_tuple(std::move(a), std::move(b), check_outputs(o.data(), n, to_pod, wrap));
+    }();
+    const auto& a = std::get<0>(pool);
+    const auto& b = std::get<1>(pool);
+    const checksum& all = std::get<2>(pool);
+    std::vector<A> wa(a.begin(), a.begin() + kBlock);
+    std::vector<B> wb(b.begin(), b.begin() + kBlock);
+    std::vector<O> wo(kBlock);
+    const pass_stats passes = timed_passes(
+        st, nb,
+        [&](std::size_t k) {
+            std::memcpy(static_cast<void*>(wa.data()), a.data() + k * kBlock, kBlock * sizeof(A));
+            std::memcpy(static_cast<void*>(wb.data()), b.data() + k * kBlock, kBlock * sizeof(B));
+            poison(wo.data(), kBlock);
+        },
+        [&] { map2(wa.data(), wb.data(), wo.data(), kBlock, fn); });
+    finish(st, passes, check_outputs(wo.data(), kBlock, to_pod, wrap), all);
+}
+
+/// Throughput of out = fn(a) over independent items.
+template <class ToImpl, class ToPod, class Wrap, class GA, class F>
+void run_map1(benchmark::State& st, const char* op, GA ga, F fn, ToImpl to_impl, ToPod to_pod, Wrap wrap) {
+    using PA = decltype(ga(std::declval<rng&>()));
+    using A = decltype(to_impl(std::declval<const PA&>()));
+    using O = decltype(fn(std::declval<const A&>()));
+    const std::size_t nb = pool_blocks(), n = nb * kBlock;
+    static const auto pool = [&] {
+        rng r = rng_for(op);
+        auto a = generate<PA>(r, n, ga, to_impl);
+        std::vector<O> o(n);
+        poison(o.data(), n);
+        for (std::size_t k = 0; k < nb; ++k) map1(a.data() + k * kBlock, o.data() + k * kBlock, kBlock, fn);
+        return std::make_pair(std::move(a), check_outputs(o.data(), n, to_pod, wrap));
+    }();
+    const auto& a = pool.first;
+    const checksum& all = pool.second;
+    std::vector<A> wa(a.begin(), a.begin() + kBlock);
+    std::vector<O> wo(kBlock);
+    const pass_stats passes = timed_passes(
+        st, nb,
+        [&](std::size_t k) {
+            std::memcpy(static_cast<void*>(wa.data()), a.data() + k * kBlock, kBlock * sizeof(A));
+            poison(wo.data(), kBlock);
+        },
+        [&] { map1(wa.data(), wo.data(), kBlock, fn); });
+    finish(st, passes, check_outputs(wo.data(), kBlock, to_pod, wrap), all);
+}
+
+/// Throughput of out = fn(m, a): one m per block of 1024 independent a (a batch transform).
+template <class ToImpl, class ToPod, class GM, class GA, class F>
+void run_map_fixed(benchmark::State& st, const char* op, GM gm, GA ga, F fn, ToImpl to_impl, ToPod to_pod) {
+    using PM = decltype(gm(std::declval<rng&>()));
+    using PA = decltype(ga(std::declval<rng&>()));
+    using M = decltype(to_impl(std::declval<const PM&>()));
+    using A = decltype(to_impl(std::declval<const PA&>()));
+    using O = decltype(fn(std::declval<const M&>(), std::declval<const A&>()));
+    const std::size_t nb = pool_blocks(), n = nb * kBlock;
+    static const auto pool = [&] {
+        rng r = rng_for(op);
+        auto m = generate<PM>(r, nb, gm, to_impl);
+        auto a = generate<PA>(r, n, ga, to_impl);
+        std::vector<O> o(n);
+        poison(o.data(), n);
+        for (std::size_t k = 0; k < nb; ++k) map_fixed(m[k], a.data() + k * kBlock, o.data() + k * kBlock, kBlock, fn);
+        return std::make_tuple(std::move(m), std::move(a), check_outputs(o.data(), n, to_pod, as_is{}));
+    }();
+    const auto& m = std::get<0>(pool);
+    const auto& a = std::get<1>(pool);
+    const checksum& all = std::get<2>(pool);
+    M wm = m[0];
+    std::vector<A> wa(a.begin(), a.begin() + kBlock);
+    std::vector<O> wo(kBlock);
+    const pass_stats passes = timed_passes(
+        st, nb,
+        [&](std::size_t k) {
+            wm = m[k];
+            std::memcpy(static_cast<void*>(wa.data()), a.data() + k * kBlock, kBlock * sizeof(A));
+            poison(wo.data(), kBlock);
+        },
+        [&] { map_fixed(wm, wa.data(), wo.data(), kBlock, fn); });
+    finish(st, passes, check_outputs(wo.data(), kBlock, to_pod, as_is{}), all);
+}
+
+/// Latency: a dependent chain acc = fn(acc, a[i]) over a block, from `init` each pass.
+template <class ToImpl, class ToPod, class GA, class Acc, class F>
+void run_chain(benchmark::State& st, const char* op, GA ga, Acc init, F fn, ToImpl to_impl, ToPod to_pod) {
+    using PA = decltype(ga(std::declval<rng&>()));
+    using A = decltype(to_impl(std::declval<const PA&>()));
+    const std::size_t nb = pool_blocks(), n = nb * kBlock;
+    static const auto pool = [&] {
+        rng r = rng_for(op);
+        auto a = generate<PA>(r, n, ga, to_impl);
+        std::vector<Acc> o(nb);
+        poison(o.data(), nb);
+        for (std::size_t k = 0; k < nb; ++k) o[k] = chain(init, a.data() + k * kBlock, kBlock, fn);
+        return std::make_pair(std::move(a), check_outputs(o.data(), nb, to_pod, as_is{}));
+    }();
+    const auto& a = pool.first;
+    const checksum& all = pool.second;
+    std::vector<A> wa(a.begin(), a.begin() + kBlock);
+    Acc wo = init;
+    const pass_stats passes = timed_passes(
+        st, nb,
+        [&](std::size_t k) {
+            std::memcpy(static_cast<void*>(wa.data()), a.data() + k * kBlock, kBlock * sizeof(A));
+            poison(&wo, 1);
+        },
+        [&] {
+            wo = chain(init, wa.data(), kBlock, fn);
+            benchmark::DoNotOptimize(wo);
+        });
+    finish(st, passes, check_outputs(&wo, 1, to_pod, as_is{}), all);
+}
+
+/// Registers `op/impl` with the harness's settings.
+template <class Fn>
+benchmark::internal::Benchmark* add(const std::string& op, const char* impl, Fn&& fn) {
+    const std::string name = op + "/" + impl;
+    return benchmark::RegisterBenchmark(name.c_str(), std::forward<Fn>(fn))->Unit(benchmark::kNanosecond)->UseManualTime();
+}
+
+/// Registration, one function per source file (called from main in this order).
+void register_core();
+void register_rotation();
+/// Context printed with the results (compiler, flags, CPU, implementation, seed...).
+void add_context();
+
+} // namespace bench
+
+#endif // XFORM_BENCH_COMMON_HPP

@@ -1,0 +1,116 @@
+#!/usr/bin/env bash
+# The README's bench command: builds and runs the benchmark comparison of xform against GLM
+# (plain and SIMD) and the demo example, then prints the table.
+#
+#   scripts/bench.sh                      # GCC, -O2 -march=native, into build/bench
+#   scripts/bench.sh --cxx clang++-16     # Clang 16, into build/bench-clang++-16
+#
+# On a fresh Debian 12 machine it first installs what it lacks (cmake ninja-build g++ libglm-dev
+# libbenchmark-dev python3 binutils, and clang-16 for --cxx clang++-16), as root or through sudo.
+# Output: the table on stdout and in <build dir>/bench_table.md; the raw results in
+# <build dir>/bench_<impl>.json and the console logs in <build dir>/bench_<impl>.log.
+# A full run takes about two minutes on two cores.
+#
+# Options:
+#   --cxx COMPILER      C++ compiler (default: c++, i.e. GCC 12 on Debian 12)
+#   --build-dir DIR     build directory (default: build/bench, or build/bench-COMPILER with --cxx)
+#   --flags "FLAGS"     optimization/target flags of every benchmark binary (default: -O2 -march=native)
+#   --reps N            repetitions per benchmark; the table quotes medians (default: 5)
+#   --min-time S        minimum timed seconds per repetition (default: 0.1)
+#   --filter REGEX      run only the benchmarks matching REGEX (Google Benchmark syntax)
+#   --quick             --reps 3 --min-time 0.02: a fast smoke run (numbers are rougher)
+#   -h, --help          this text
+set -euo pipefail
+
+cd "$(dirname "$0")/.."
+ROOT=$(pwd)
+
+CXX_BIN=""
+BUILD_DIR=""
+FLAGS="-O2 -march=native"
+REPS=5
+MIN_TIME=0.1
+FILTER=""
+
+usage() { sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; }
+
+while [ $# -gt 0 ]; do
+    case "$1" in
+        --cxx) CXX_BIN=$2; shift 2 ;;
+        --build-dir) BUILD_DIR=$2; shift 2 ;;
+        --flags) FLAGS=$2; shift 2 ;;
+        --reps) REPS=$2; shift 2 ;;
+        --min-time) MIN_TIME=$2; shift 2 ;;
+        --filter) FILTER=$2; shift 2 ;;
+        --quick) REPS=3; MIN_TIME=0.02; shift ;;
+        -h|--help) usage; exit 0 ;;
+        *) echo "bench.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
+    esac
+done
+
+if [ -z "$BUILD_DIR" ]; then
+    if [ -n "$CXX_BIN" ]; then BUILD_DIR="build/bench-$(basename "$CXX_BIN")"; else BUILD_DIR="build/bench"; fi
+fi
+
+# ---- Debian packages ---------------------------------------------------------------------------
+PACKAGES="cmake ninja-build g++ libglm-dev libbenchmark-dev python3 binutils"
+case "$CXX_BIN" in
+    clang++-16|*/clang++-16) PACKAGES="$PACKAGES clang-16" ;;
+esac
+missing=""
+for p in $PACKAGES; do
+    dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"
+done
+if [ -n "$missing" ]; then
+    echo "== installing:$missing"
+    SUDO=""
+    if [ "$(id -u)" -ne 0 ]; then
+        if command -v sudo >/dev/null 2>&1; then SUDO="sudo"; else
+            echo "bench.sh: need root (or sudo) to install:$missing" >&2; exit 1
+        fi
+    fi
+    $SUDO env DEBIAN_FRONTEND=noninteractive apt-get update -q
+    # shellcheck disable=SC2086
+    $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $missing
+fi
+
+# ---- configure and build -------------------------------------------------------------------------
+CMAKE_ARGS=(-S . -B "$BUILD_DIR" -G Ninja
+    -DCMAKE_BUILD_TYPE=Release
+    -DCMAKE_CXX_FLAGS_RELEASE=-DNDEBUG
+    "-DXFORM_BENCH_OPT_FLAGS=$FLAGS"
+    -DXFORM_BUILD_BENCHMARKS=ON -DXFORM_BUILD_EXAMPLES=ON
+    -DXFORM_BUILD_TESTS=OFF -DXFORM_INSTALL=OFF)
+if [ -n "$CXX_BIN" ]; then CMAKE_ARGS+=("-DCMAKE_CXX_COMPILER=$CXX_BIN"); fi
+
+echo "== configuring $BUILD_DIR"
+mkdir -p "$BUILD_DIR"
+cmake "${CMAKE_ARGS[@]}" >"$BUILD_DIR/configure.log" 2>&1 || { cat "$BUILD_DIR/configure.log"; exit 1; }
+echo "== building bench_xform bench_glm bench_glm_simd example_demo"
+cmake --build "$BUILD_DIR" --target bench_xform bench_glm bench_glm_simd example_demo
+
+# ---- demo ----------------------------------------------------------------------------------------
+echo "== demo (examples/demo.cpp)"
+"$BUILD_DIR/examples/example_demo"
+
+# ---- benchmarks ----------------------------------------------------------------------------------
+ARGS=("--benchmark_repetitions=$REPS" --benchmark_report_aggregates_only=true
+      "--benchmark_min_time=$MIN_TIME" --benchmark_min_warmup_time=0.01)
+if [ -n "$FILTER" ]; then ARGS+=("--benchmark_filter=$FILTER"); fi
+
+JSONS=()
+for impl in xform glm glm_simd; do
+    exe="$BUILD_DIR/bench/bench_$impl"
+    json="$BUILD_DIR/bench_$impl.json"
+    log="$BUILD_DIR/bench_$impl.log"
+    echo "== running bench_$impl (${REPS} x ${MIN_TIME} s per benchmark; console output in $log)"
+    "$exe" "${ARGS[@]}" "--benchmark_out=$json" --benchmark_out_format=json >"$log" 2>&1 \
+        || { cat "$log"; exit 1; }
+    JSONS+=("$json")
+done
+
+echo
+title="xform vs GLM ($(basename "${CXX_BIN:-c++}"), ${FLAGS})"
+python3 scripts/bench_table.py "${JSONS[@]}" --calls --title "$title" --out "$BUILD_DIR/bench_table.md"
+echo
+echo "(table written to $BUILD_DIR/bench_table.md)"

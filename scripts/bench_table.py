@@ -1,0 +1,354 @@
+#!/usr/bin/env python3
+"""Pair xform's benchmarks with GLM's and print a markdown table (python3, stdlib only).
+
+Reads the Google Benchmark JSON of bench_xform, bench_glm and bench_glm_simd (files given on the
+command line), or runs the binaries itself (--run BIN...), pairs benchmarks named
+`<op>/<impl>` (impl: xform, glm, glm_simd; Google Benchmark's own suffixes such as
+`/manual_time` and `_median` are ignored), and prints:
+
+    | op | xform ns | glm ns | glm_simd ns | xform / best GLM |
+
+with medians over repetitions of the time per item (ns), the CPU, compiler and flags of the
+binaries, and notes: ops whose output checksums disagree between implementations, and ops whose
+timed loop was interrupted often. With --calls it also disassembles the binaries (objdump) and
+reports how each timed loop was compiled: the widest vector registers it uses and the functions
+it still calls out of line (an op GCC did not inline).
+
+Examples:
+    scripts/bench_table.py build/bench/bench_xform.json build/bench/bench_glm.json \\
+        build/bench/bench_glm_simd.json --calls --out build/bench/bench_table.md
+    scripts/bench_table.py --run build/bench/bench/bench_xform build/bench/bench/bench_glm \\
+        build/bench/bench/bench_glm_simd -- --benchmark_repetitions=5
+"""
+
+import argparse
+import json
+import os
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+
+IMPLS = ("xform", "glm", "glm_simd")
+GLM_IMPLS = ("glm", "glm_simd")
+SUFFIXES = ("/manual_time", "/real_time", "/process_time")
+
+
+def split_name(run_name):
+    """'mat4_mul/xform/manual_time' -> ('mat4_mul', 'xform'); None if not <op>/<impl>."""
+    name = run_name
+    for s in SUFFIXES:
+        if name.endswith(s):
+            name = name[: -len(s)]
+    if "/" not in name:
+        return None
+    op, impl = name.rsplit("/", 1)
+    if impl not in IMPLS:
+        return None
+    return op, impl
+
+
+def ns_per_item(entry):
+    if "per_item" in entry:
+        return entry["per_item"] * 1e9
+    if entry.get("items_per_second"):
+        return 1e9 / entry["items_per_second"]
+    scale = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}[entry.get("time_unit", "ns")]
+    return entry["real_time"] * scale / 1024.0
+
+
+class Result:
+    def __init__(self):
+        self.ns = None          # median ns per item
+        self.reps = 0
+        self.checksum = None
+        self.chk_scale = None
+        self.interrupted = 0.0
+        self.error = None
+
+
+def load(doc):
+    """Results {(op, impl): Result} and the context of one JSON document."""
+    per_run = {}
+    medians = {}
+    errors = {}
+    for b in doc.get("benchmarks", []):
+        key = split_name(b.get("run_name", b.get("name", "")))
+        if key is None:
+            continue
+        if b.get("error_occurred"):
+            errors[key] = b.get("error_message", "error")
+            continue
+        if b.get("run_type") == "aggregate":
+            if b.get("aggregate_name") == "median":
+                medians[key] = b
+        else:
+            per_run.setdefault(key, []).append(b)
+    results = {}
+    for key in set(per_run) | set(medians) | set(errors):
+        r = Result()
+        if key in errors:
+            r.error = errors[key]
+        runs = per_run.get(key, [])
+        if runs:
+            r.ns = statistics.median(ns_per_item(b) for b in runs)
+            r.reps = len(runs)
+            src = runs[0]
+            r.interrupted = max(b.get("interrupted", 0.0) for b in runs)
+        if key in medians:
+            m = medians[key]
+            r.ns = ns_per_item(m)  # median of the repetitions' times
+            r.reps = max(r.reps, int(m.get("repetitions", 1)))
+            r.interrupted = max(r.interrupted, m.get("interrupted", 0.0))
+            src = m
+        if runs or key in medians:
+            r.checksum = src.get("checksum")
+            r.chk_scale = src.get("chk_scale")
+        results[key] = r
+    return results, doc.get("context", {})
+
+
+def run_binaries(binaries, extra):
+    docs = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for i, exe in enumerate(binaries):
+            out = os.path.join(tmp, "out%d.json" % i)
+            cmd = [exe, "--benchmark_out=" + out, "--benchmark_out_format=json"] + extra
+            print("running:", " ".join(cmd), file=sys.stderr)
+            subprocess.run(cmd, check=True, stdout=sys.stderr)
+            with open(out) as f:
+                docs.append(json.load(f))
+    return docs
+
+
+# ---- how the timed loops are compiled (objdump) ------------------------------------------------
+
+FUNC_RE = re.compile(r"^[0-9a-f]+ <(.*)>:$")
+OP_RE = re.compile(r"bench::ops::(\w+)")
+KERNEL_RE = re.compile(r"bench::(map1|map2|map_fixed|chain)<")
+LIBM = ("sqrtf", "sinf", "cosf", "sincosf", "acosf", "asinf", "atan2f", "atanf", "tanf", "expf", "logf", "sqrt",
+        "sin", "cos", "sincos", "acos", "asin", "atan2")
+
+
+def short_callee(text):
+    m = re.search(r"<(.*)>", text)
+    name = m.group(1) if m else text.strip()
+    name = name.replace("@plt", "")
+    name = re.sub(r" \[clone [^\]]*\]", "", name)
+    if name in LIBM:
+        return "libm:" + name
+    name = re.sub(r"xform::v\d+_\d+_\w+?::", "xform::", name)
+    name = re.sub(r"\(glm::qualifier\)\d", "Q", name)
+    # drop the argument list and the return type: keep the qualified name, template args included
+    depth, cut, last_space = 0, len(name), -1
+    for i, ch in enumerate(name):
+        if ch == "<":
+            depth += 1
+        elif ch == ">":
+            depth -= 1
+        elif ch == "(" and depth == 0 and not name[:i].endswith("operator"):
+            cut = i
+            break
+        elif ch == " " and depth == 0:
+            last_space = i
+    return name[last_space + 1:cut][:70]
+
+
+ARITH_RE = re.compile(r"\s(v?(?:fn?m(?:add|sub)\w*|mul|add|sub|div|sqrt|min|max|rsqrt|rcp)(p[sd]|s[sd]))\s+(.*)$")
+
+
+def disassemble(exe):
+    """{op: (vector width, [out-of-line callees])} for the timed loops of one binary."""
+    objdump = shutil.which("objdump")
+    if not objdump or not os.path.exists(exe):
+        return None
+    text = subprocess.run([objdump, "-d", "-C", "--no-show-raw-insn", exe], check=True, capture_output=True,
+                          text=True).stdout
+    out = {}
+    cur = None
+    for line in text.splitlines():
+        m = FUNC_RE.match(line)
+        if m:
+            name = m.group(1)
+            cur = None
+            if KERNEL_RE.search(name):
+                op = OP_RE.search(name)
+                if op:
+                    cur = {"width": "scalar", "calls": []}
+                    out[op.group(1)] = cur
+            continue
+        if cur is None:
+            continue
+        if not line.strip():
+            cur = None
+            continue
+        a = ARITH_RE.search(line)
+        if a:
+            if a.group(2).startswith("p"):
+                reg = "zmm" if "%zmm" in a.group(3) else ("ymm" if "%ymm" in a.group(3) else "xmm")
+                rank = {"scalar": 0, "xmm": 1, "ymm": 2, "zmm": 3}
+                if rank[reg] > rank[cur["width"]]:
+                    cur["width"] = reg
+        if re.search(r"\scall\s", line):
+            callee = short_callee(line.split("call", 1)[1])
+            if callee not in cur["calls"]:
+                cur["calls"].append(callee)
+    return {k: (("packed " + v["width"]) if v["width"] != "scalar" else "scalar", v["calls"]) for k, v in out.items()}
+
+
+# ---- table ----------------------------------------------------------------------------------------
+
+def fmt_ns(r):
+    if r is None:
+        return "-"
+    if r.error:
+        return "error"
+    if r.ns is None:
+        return "-"
+    return "%.3g" % r.ns if r.ns < 10 else "%.1f" % r.ns
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("json", nargs="*", help="Google Benchmark JSON files")
+    ap.add_argument("--run", nargs="+", metavar="BIN", help="run these benchmark binaries (args after --)")
+    ap.add_argument("--calls", action="store_true", help="disassemble the binaries: how each timed loop is compiled")
+    ap.add_argument("--out", help="also write the markdown to this file")
+    ap.add_argument("--title", default="xform vs GLM", help="heading of the table")
+    ap.add_argument("--tolerance", type=float, default=1e-4, help="relative checksum tolerance (default 1e-4)")
+    args, extra = ap.parse_known_args()
+    extra = [a for a in extra if a != "--"]
+
+    docs = []
+    for path in args.json:
+        with open(path) as f:
+            docs.append(json.load(f))
+    if args.run:
+        docs += run_binaries(args.run, extra)
+    if not docs:
+        ap.error("no input: give JSON files or --run BIN...")
+
+    results = {}
+    contexts = {}
+    for doc in docs:
+        res, ctx = load(doc)
+        results.update(res)
+        impl = ctx.get("impl") or (next(iter(res))[1] if res else "?")
+        contexts[impl] = ctx
+
+    ops = []
+    for (op, _impl) in results:
+        if op not in ops:
+            ops.append(op)
+    # keep the binaries' registration order (xform's first, then GLM's)
+    order = []
+    for doc in docs:
+        for b in doc.get("benchmarks", []):
+            key = split_name(b.get("run_name", b.get("name", "")))
+            if key and key[0] not in order:
+                order.append(key[0])
+    ops = order + [o for o in ops if o not in order]
+
+    lines = []
+    lines.append("### %s" % args.title)
+    lines.append("")
+    lines.append("Median time per item, ns (lower is better); ratio < 1: xform is faster than the best GLM.")
+    lines.append("")
+    lines.append("| op | xform ns | glm ns | glm_simd ns | xform / best GLM |")
+    lines.append("|---|---:|---:|---:|---:|")
+    notes = []
+    for op in ops:
+        row = {impl: results.get((op, impl)) for impl in IMPLS}
+        ratio = "-"
+        x = row["xform"]
+        best = [row[i].ns for i in GLM_IMPLS if row[i] is not None and row[i].ns is not None and not row[i].error]
+        if x is not None and x.ns is not None and not x.error and best:
+            ratio = "%.2f" % (x.ns / min(best))
+        label = op + (" (latency)" if op.endswith("_latency") else "")
+        lines.append("| %s | %s | %s | %s | %s |" % (label, fmt_ns(row["xform"]), fmt_ns(row["glm"]),
+                                                     fmt_ns(row["glm_simd"]), ratio))
+        # checks
+        have = [(i, row[i]) for i in IMPLS if row[i] is not None and row[i].checksum is not None]
+        if len(have) > 1:
+            ref_impl, ref = have[0]
+            for impl, r in have[1:]:
+                scale = max(abs(ref.chk_scale or 0), abs(r.chk_scale or 0), 1e-30)
+                if abs(r.checksum - ref.checksum) > args.tolerance * scale:
+                    notes.append("- %s: output checksum of %s (%.6g) differs from %s's (%.6g): the results disagree"
+                                 % (op, impl, r.checksum, ref_impl, ref.checksum))
+        for impl in IMPLS:
+            r = row[impl]
+            if r is not None and r.error:
+                notes.append("- %s/%s: %s" % (op, impl, r.error))
+            if r is not None and r.interrupted > 0.01:
+                notes.append("- %s/%s: %.1f%% of timed passes were interrupted by the OS (busy machine)"
+                             % (op, impl, 100 * r.interrupted))
+    lines.append("")
+
+    ctx_any = next(iter(contexts.values()))
+    def ctx_all(key):
+        vals = {impl: c.get(key, "?") for impl, c in contexts.items()}
+        uniq = sorted(set(vals.values()))
+        if len(uniq) == 1:
+            return uniq[0]
+        notes.append("- %s differs between the binaries: %s" % (key, vals))
+        return " / ".join("%s: %s" % kv for kv in sorted(vals.items()))
+
+    reps = sorted({r.reps for r in results.values() if r.reps})
+    lines.append("- CPU: %s, %s cores, %s MHz nominal" % (ctx_all("cpu"), ctx_any.get("num_cpus", "?"),
+                                                          ctx_any.get("mhz_per_cpu", "?")))
+    lines.append("- compiler: %s" % ctx_all("compiler"))
+    lines.append("- flags: `%s` (the same for every binary)" % ctx_all("flags"))
+    simd = ", ".join("%s: %s" % (impl, contexts[impl].get("impl_simd", "?")) for impl in IMPLS if impl in contexts)
+    lines.append("- SIMD: %s" % simd)
+    lines.append("- GLM %s; float; %s seeded inputs per op (seed %s) in blocks of %s; medians of %s repetitions"
+                 % (ctx_all("glm_version"), ctx_all("pool_items"), ctx_all("seed"), ctx_all("block_items"),
+                    "/".join(str(r) for r in reps) or "?"))
+    loads = ["%s %.2f" % (impl, c.get("load_avg", [float("nan")])[0]) for impl, c in sorted(contexts.items())
+             if c.get("load_avg")]
+    if loads:
+        lines.append("- load average (1 min) when each binary started: %s" % ", ".join(loads))
+    lines.append("- date: %s" % ctx_any.get("date", "?"))
+    if notes:
+        lines.append("")
+        lines.append("Notes:")
+        lines.extend(notes)
+    else:
+        lines.append("- checks: every output finite, checksums agree across implementations")
+
+    if args.calls:
+        dis = {}
+        for impl, c in contexts.items():
+            exe = c.get("executable", "")
+            d = disassemble(exe)
+            if d is not None:
+                dis[impl] = d
+        if dis:
+            lines.append("")
+            lines.append("How each timed loop is compiled (objdump of its noinline loop): the widest packed "
+                         "float arithmetic (scalar: none), and the calls left out of line:")
+            lines.append("")
+            lines.append("| op | " + " | ".join(i for i in IMPLS if i in dis) + " |")
+            lines.append("|---|" + "---|" * len([i for i in IMPLS if i in dis]))
+            for op in ops:
+                cells = []
+                for impl in IMPLS:
+                    if impl not in dis:
+                        continue
+                    w, calls = dis[impl].get(op, ("?", []))
+                    cells.append(w + ("; calls " + ", ".join("`%s`" % c for c in calls) if calls else ""))
+                lines.append("| %s | %s |" % (op, " | ".join(cells)))
+            lines.append("")
+            lines.append("(`libm:sqrtf` is usually only the errno path of an inlined `sqrtss`.)")
+
+    text = "\n".join(lines) + "\n"
+    sys.stdout.write(text)
+    if args.out:
+        with open(args.out, "w") as f:
+            f.write(text)
+
+
+if __name__ == "__main__":
+    main()
