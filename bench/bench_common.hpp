@@ -42,6 +42,15 @@
 #include <immintrin.h>
 #endif
 
+// The adapters (impl/) and the op function objects are always inlined, so that the timed loop
+// calls the library's function directly, as user code would: without this, GCC 12 sees the
+// library call inside the one-line adapter as "cold" and may keep it out of line.
+#if defined(__GNUC__) || defined(__clang__)
+#define XFORM_BENCH_INLINE inline __attribute__((always_inline))
+#else
+#define XFORM_BENCH_INLINE inline
+#endif
+
 #if defined(__clang__)
 #define XFORM_BENCH_NOINLINE __attribute__((noinline))
 #elif defined(__GNUC__)
@@ -215,7 +224,9 @@ inline void check_add(checksum& c, const rotq4& r) noexcept {
         return;
     }
     double R[3][3];
-    rotation_matrix_d({r.q.x, r.q.y, r.q.z, r.q.w}, R);
+    rotation_matrix_d({static_cast<double>(r.q.x), static_cast<double>(r.q.y), static_cast<double>(r.q.z),
+                       static_cast<double>(r.q.w)},
+                      R);
     c.add_d(&R[0][0], 9);
 }
 /// A rotation vector compared as a rotation (Rodrigues, in double).
@@ -224,7 +235,7 @@ inline void check_add(checksum& c, const rv3& r) noexcept {
         c.finite = false;
         return;
     }
-    const double x = r.x, y = r.y, z = r.z;
+    const double x = static_cast<double>(r.x), y = static_cast<double>(r.y), z = static_cast<double>(r.z);
     const double t = std::sqrt(x * x + y * y + z * z);
     const double h = 0.5 * t;
     const double s = t > 0 ? std::sin(h) / t : 0.5;

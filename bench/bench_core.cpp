@@ -10,25 +10,25 @@
 namespace bench {
 namespace ops {
 struct mat4_mul {
-    impl::Mat4 operator()(const impl::Mat4& a, const impl::Mat4& b) const noexcept { return impl::mat4_mul(a, b); }
+    XFORM_BENCH_INLINE impl::Mat4 operator()(const impl::Mat4& a, const impl::Mat4& b) const noexcept { return impl::mat4_mul(a, b); }
 };
 struct mat4_mul_latency {
-    impl::Mat4 operator()(const impl::Mat4& acc, const impl::Mat4& m) const noexcept { return impl::mat4_mul(acc, m); }
+    XFORM_BENCH_INLINE impl::Mat4 operator()(const impl::Mat4& acc, const impl::Mat4& m) const noexcept { return impl::mat4_mul(acc, m); }
 };
 struct mat4_mul_vec4 {
-    impl::Vec4 operator()(const impl::Mat4& m, const impl::Vec4& v) const noexcept { return impl::mat4_mul_vec4(m, v); }
+    XFORM_BENCH_INLINE impl::Vec4 operator()(const impl::Mat4& m, const impl::Vec4& v) const noexcept { return impl::mat4_mul_vec4(m, v); }
 };
 struct quat_mul {
-    impl::Quat operator()(const impl::Quat& a, const impl::Quat& b) const noexcept { return impl::quat_mul(a, b); }
+    XFORM_BENCH_INLINE impl::Quat operator()(const impl::Quat& a, const impl::Quat& b) const noexcept { return impl::quat_mul(a, b); }
 };
 struct quat_mul_latency {
-    impl::Quat operator()(const impl::Quat& acc, const impl::Quat& q) const noexcept { return impl::quat_mul(acc, q); }
+    XFORM_BENCH_INLINE impl::Quat operator()(const impl::Quat& acc, const impl::Quat& q) const noexcept { return impl::quat_mul(acc, q); }
 };
 struct quat_normalize {
-    impl::Quat operator()(const impl::Quat& q) const noexcept { return impl::quat_normalize(q); }
+    XFORM_BENCH_INLINE impl::Quat operator()(const impl::Quat& q) const noexcept { return impl::quat_normalize(q); }
 };
 struct vec3_cross {
-    impl::Vec3 operator()(const impl::Vec3& a, const impl::Vec3& b) const noexcept { return impl::vec3_cross(a, b); }
+    XFORM_BENCH_INLINE impl::Vec3 operator()(const impl::Vec3& a, const impl::Vec3& b) const noexcept { return impl::vec3_cross(a, b); }
 };
 } // namespace ops
 

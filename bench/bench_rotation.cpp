@@ -11,25 +11,25 @@
 namespace bench {
 namespace ops {
 struct quat_rotate_vec3 {
-    impl::Vec3 operator()(const impl::Quat& q, const impl::Vec3& v) const noexcept { return impl::quat_rotate_vec3(q, v); }
+    XFORM_BENCH_INLINE impl::Vec3 operator()(const impl::Quat& q, const impl::Vec3& v) const noexcept { return impl::quat_rotate_vec3(q, v); }
 };
 struct quat_to_mat3 {
-    impl::Mat3 operator()(const impl::Quat& q) const noexcept { return impl::quat_to_mat3(q); }
+    XFORM_BENCH_INLINE impl::Mat3 operator()(const impl::Quat& q) const noexcept { return impl::quat_to_mat3(q); }
 };
 struct mat3_to_quat {
-    impl::Quat operator()(const impl::Mat3& r) const noexcept { return impl::mat3_to_quat(r); }
+    XFORM_BENCH_INLINE impl::Quat operator()(const impl::Mat3& r) const noexcept { return impl::mat3_to_quat(r); }
 };
 struct rotvec_to_quat {
-    impl::Quat operator()(const impl::Vec3& r) const noexcept { return impl::rotvec_to_quat(r); }
+    XFORM_BENCH_INLINE impl::Quat operator()(const impl::Vec3& r) const noexcept { return impl::rotvec_to_quat(r); }
 };
 struct rotvec_to_mat3 {
-    impl::Mat3 operator()(const impl::Vec3& r) const noexcept { return impl::rotvec_to_mat3(r); }
+    XFORM_BENCH_INLINE impl::Mat3 operator()(const impl::Vec3& r) const noexcept { return impl::rotvec_to_mat3(r); }
 };
 struct mat3_to_rotvec {
-    impl::Vec3 operator()(const impl::Mat3& r) const noexcept { return impl::mat3_to_rotvec(r); }
+    XFORM_BENCH_INLINE impl::Vec3 operator()(const impl::Mat3& r) const noexcept { return impl::mat3_to_rotvec(r); }
 };
 struct quat_to_rotvec {
-    impl::Vec3 operator()(const impl::Quat& q) const noexcept { return impl::quat_to_rotvec(q); }
+    XFORM_BENCH_INLINE impl::Vec3 operator()(const impl::Quat& q) const noexcept { return impl::quat_to_rotvec(q); }
 };
 } // namespace ops
 

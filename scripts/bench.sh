@@ -7,8 +7,8 @@
 #
 # On a fresh Debian 12 machine it first installs what it lacks (cmake ninja-build g++ libglm-dev
 # libbenchmark-dev python3 binutils, and clang-16 for --cxx clang++-16), as root or through sudo.
-# Output: the table on stdout and in <build dir>/bench_table.md; the raw results in
-# <build dir>/bench_<impl>.json and the console logs in <build dir>/bench_<impl>.log.
+# Output: the table on stdout and in <build dir>/bench_table.md; the raw results (Google Benchmark
+# JSON, one file per op and implementation) and console logs in <build dir>/results/.
 # A full run takes about two minutes on two cores.
 #
 # Options:
@@ -96,21 +96,28 @@ echo "== demo (examples/demo.cpp)"
 # ---- benchmarks ----------------------------------------------------------------------------------
 ARGS=("--benchmark_repetitions=$REPS" --benchmark_report_aggregates_only=true
       "--benchmark_min_time=$MIN_TIME" --benchmark_min_warmup_time=0.01)
-if [ -n "$FILTER" ]; then ARGS+=("--benchmark_filter=$FILTER"); fi
 
-JSONS=()
-for impl in xform glm glm_simd; do
-    exe="$BUILD_DIR/bench/bench_$impl"
-    json="$BUILD_DIR/bench_$impl.json"
-    log="$BUILD_DIR/bench_$impl.log"
-    echo "== running bench_$impl (${REPS} x ${MIN_TIME} s per benchmark; console output in $log)"
-    "$exe" "${ARGS[@]}" "--benchmark_out=$json" --benchmark_out_format=json >"$log" 2>&1 \
-        || { cat "$log"; exit 1; }
-    JSONS+=("$json")
+# Interleaved: for each op, the three binaries run back to back (in a rotating order), so that a
+# change of load on a shared machine hits the implementations of an op alike.
+RESULTS="$BUILD_DIR/results"
+rm -rf "$RESULTS"
+mkdir -p "$RESULTS"
+OPS=$("$BUILD_DIR/bench/bench_xform" --benchmark_list_tests ${FILTER:+"--benchmark_filter=$FILTER"} | sed 's#/.*##' | awk '!seen[$0]++')
+IMPLS=(xform glm glm_simd)
+echo "== running $(echo "$OPS" | wc -l) ops x 3 implementations, ${REPS} x ${MIN_TIME} s each (console output in $RESULTS/*.log)"
+i=0
+for op in $OPS; do
+    for j in 0 1 2; do
+        impl=${IMPLS[$(( (i + j) % 3 ))]}
+        "$BUILD_DIR/bench/bench_$impl" "${ARGS[@]}" "--benchmark_filter=^$op/" \
+            "--benchmark_out=$RESULTS/$(printf %02d "$i").${op}.${impl}.json" --benchmark_out_format=json >>"$RESULTS/bench_$impl.log" 2>&1 \
+            || { cat "$RESULTS/bench_$impl.log"; exit 1; }
+    done
+    printf '   %s\n' "$op"
+    i=$((i + 1))
 done
-
 echo
 title="xform vs GLM ($(basename "${CXX_BIN:-c++}"), ${FLAGS})"
-python3 scripts/bench_table.py "${JSONS[@]}" --calls --title "$title" --out "$BUILD_DIR/bench_table.md"
+python3 scripts/bench_table.py "$RESULTS" --calls --title "$title" --out "$BUILD_DIR/bench_table.md"
 echo
 echo "(table written to $BUILD_DIR/bench_table.md)"

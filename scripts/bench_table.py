@@ -66,6 +66,7 @@ class Result:
         self.checksum = None
         self.chk_scale = None
         self.interrupted = 0.0
+        self.cv = None          # coefficient of variation over the repetitions
         self.error = None
 
 
@@ -73,6 +74,7 @@ def load(doc):
     """Results {(op, impl): Result} and the context of one JSON document."""
     per_run = {}
     medians = {}
+    cvs = {}
     errors = {}
     for b in doc.get("benchmarks", []):
         key = split_name(b.get("run_name", b.get("name", "")))
@@ -84,6 +86,8 @@ def load(doc):
         if b.get("run_type") == "aggregate":
             if b.get("aggregate_name") == "median":
                 medians[key] = b
+            elif b.get("aggregate_name") == "cv":
+                cvs[key] = b.get("real_time")
         else:
             per_run.setdefault(key, []).append(b)
     results = {}
@@ -97,12 +101,17 @@ def load(doc):
             r.reps = len(runs)
             src = runs[0]
             r.interrupted = max(b.get("interrupted", 0.0) for b in runs)
+            if len(runs) > 1:
+                t = [ns_per_item(b) for b in runs]
+                r.cv = statistics.stdev(t) / statistics.mean(t)
         if key in medians:
             m = medians[key]
             r.ns = ns_per_item(m)  # median of the repetitions' times
             r.reps = max(r.reps, int(m.get("repetitions", 1)))
             r.interrupted = max(r.interrupted, m.get("interrupted", 0.0))
             src = m
+        if key in cvs and cvs[key] is not None:
+            r.cv = cvs[key]
         if runs or key in medians:
             r.checksum = src.get("checksum")
             r.chk_scale = src.get("chk_scale")
@@ -212,7 +221,7 @@ def fmt_ns(r):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("json", nargs="*", help="Google Benchmark JSON files")
+    ap.add_argument("json", nargs="*", help="Google Benchmark JSON files, or directories of them")
     ap.add_argument("--run", nargs="+", metavar="BIN", help="run these benchmark binaries (args after --)")
     ap.add_argument("--calls", action="store_true", help="disassemble the binaries: how each timed loop is compiled")
     ap.add_argument("--out", help="also write the markdown to this file")
@@ -222,7 +231,13 @@ def main():
     extra = [a for a in extra if a != "--"]
 
     docs = []
+    paths = []
     for path in args.json:
+        if os.path.isdir(path):
+            paths += sorted(os.path.join(path, n) for n in os.listdir(path) if n.endswith(".json"))
+        else:
+            paths.append(path)
+    for path in paths:
         with open(path) as f:
             docs.append(json.load(f))
     if args.run:
@@ -232,19 +247,23 @@ def main():
 
     results = {}
     contexts = {}
+    loads = {}
     for doc in docs:
         res, ctx = load(doc)
         results.update(res)
         impl = ctx.get("impl") or (next(iter(res))[1] if res else "?")
-        contexts[impl] = ctx
+        contexts.setdefault(impl, ctx)
+        if ctx.get("load_avg"):
+            loads.setdefault(impl, []).append(ctx["load_avg"][0])
 
     ops = []
     for (op, _impl) in results:
         if op not in ops:
             ops.append(op)
-    # keep the binaries' registration order (xform's first, then GLM's)
+    # keep the binaries' registration order (from the xform binary's run when there is one)
     order = []
-    for doc in docs:
+    xdocs = [d for d in docs if d.get("context", {}).get("impl") == "xform"]
+    for doc in xdocs + docs:
         for b in doc.get("benchmarks", []):
             key = split_name(b.get("run_name", b.get("name", "")))
             if key and key[0] not in order:
@@ -282,6 +301,8 @@ def main():
             r = row[impl]
             if r is not None and r.error:
                 notes.append("- %s/%s: %s" % (op, impl, r.error))
+            if r is not None and r.cv is not None and r.cv > 0.10:
+                notes.append("- %s/%s: noisy, %.0f%% spread (cv) over the repetitions" % (op, impl, 100 * r.cv))
             if r is not None and r.interrupted > 0.01:
                 notes.append("- %s/%s: %.1f%% of timed passes were interrupted by the OS (busy machine)"
                              % (op, impl, 100 * r.interrupted))
@@ -306,11 +327,13 @@ def main():
     lines.append("- GLM %s; float; %s seeded inputs per op (seed %s) in blocks of %s; medians of %s repetitions"
                  % (ctx_all("glm_version"), ctx_all("pool_items"), ctx_all("seed"), ctx_all("block_items"),
                     "/".join(str(r) for r in reps) or "?"))
-    loads = ["%s %.2f" % (impl, c.get("load_avg", [float("nan")])[0]) for impl, c in sorted(contexts.items())
-             if c.get("load_avg")]
     if loads:
-        lines.append("- load average (1 min) when each binary started: %s" % ", ".join(loads))
-    lines.append("- date: %s" % ctx_any.get("date", "?"))
+        allv = [v for vs in loads.values() for v in vs]
+        lines.append("- load average (1 min, this run included) when the binaries started: %.2f to %.2f"
+                     % (min(allv), max(allv)))
+    dates = sorted(c.get("date", "") for c in [d.get("context", {}) for d in docs] if c.get("date"))
+    if dates:
+        lines.append("- date: %s" % (dates[0] if dates[0] == dates[-1] else "%s to %s" % (dates[0], dates[-1])))
     if notes:
         lines.append("")
         lines.append("Notes:")

@@ -83,12 +83,12 @@ inline Mat4 identity_mat4() noexcept { return Mat4(1.0f); }
 inline Quat identity_quat() noexcept { return glm::identity<Quat>(); }
 
 // ---- core ops ----
-inline Mat4 mat4_mul(const Mat4& a, const Mat4& b) noexcept { return a * b; }
-inline Vec4 mat4_mul_vec4(const Mat4& m, const Vec4& v) noexcept { return m * v; }
-inline Quat quat_mul(const Quat& a, const Quat& b) noexcept { return a * b; }
-inline Quat quat_normalize(const Quat& q) noexcept { return glm::normalize(q); }
-inline Vec3 vec3_cross(const Vec3& a, const Vec3& b) noexcept { return glm::cross(a, b); }
-inline Vec3 quat_rotate_vec3(const Quat& q, const Vec3& v) noexcept { return q * v; }
+XFORM_BENCH_INLINE Mat4 mat4_mul(const Mat4& a, const Mat4& b) noexcept { return a * b; }
+XFORM_BENCH_INLINE Vec4 mat4_mul_vec4(const Mat4& m, const Vec4& v) noexcept { return m * v; }
+XFORM_BENCH_INLINE Quat quat_mul(const Quat& a, const Quat& b) noexcept { return a * b; }
+XFORM_BENCH_INLINE Quat quat_normalize(const Quat& q) noexcept { return glm::normalize(q); }
+XFORM_BENCH_INLINE Vec3 vec3_cross(const Vec3& a, const Vec3& b) noexcept { return glm::cross(a, b); }
+XFORM_BENCH_INLINE Vec3 quat_rotate_vec3(const Quat& q, const Vec3& v) noexcept { return q * v; }
 
 inline const char* simd_info() noexcept {
 #if GLM_CONFIG_SIMD == GLM_ENABLE
