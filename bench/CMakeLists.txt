@@ -50,3 +50,17 @@ xform_add_benchmark(bench_glm_simd GLM_SIMD)
 target_compile_definitions(bench_glm_simd PRIVATE GLM_FORCE_INTRINSICS GLM_FORCE_DEFAULT_ALIGNED_GENTYPES)
 
 add_custom_target(xform_benchmarks DEPENDS bench_xform bench_glm bench_glm_simd)
+
+# A smoke test (ctest label `bench`): every benchmark of the three binaries runs briefly, its
+# outputs are finite, and xform's results agree with GLM's (checksums, scripts/bench_table.py
+# --check). The times it prints mean nothing; scripts/bench.sh measures.
+if(BUILD_TESTING OR XFORM_BUILD_TESTS OR XFORM_BUILD_EXAMPLES)
+    find_package(Python3 COMPONENTS Interpreter QUIET)
+    if(Python3_Interpreter_FOUND)
+        add_test(NAME bench.smoke
+                 COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/bench_table.py --check
+                         --run $<TARGET_FILE:bench_xform> $<TARGET_FILE:bench_glm> $<TARGET_FILE:bench_glm_simd>
+                         -- --benchmark_min_time=0.002 --pool_blocks=2)
+        set_tests_properties(bench.smoke PROPERTIES LABELS bench TIMEOUT 120)
+    endif()
+endif()

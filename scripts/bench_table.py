@@ -202,6 +202,8 @@ def disassemble(exe):
                     cur["width"] = reg
         if re.search(r"\scall\s", line):
             callee = short_callee(line.split("call", 1)[1])
+            if callee in ("__clang_call_terminate", "std::terminate"):
+                continue  # a noexcept landing pad, never taken
             if callee not in cur["calls"]:
                 cur["calls"].append(callee)
     return {k: (("packed " + v["width"]) if v["width"] != "scalar" else "scalar", v["calls"]) for k, v in out.items()}
@@ -227,8 +229,14 @@ def main():
     ap.add_argument("--out", help="also write the markdown to this file")
     ap.add_argument("--title", default="xform vs GLM", help="heading of the table")
     ap.add_argument("--tolerance", type=float, default=1e-4, help="relative checksum tolerance (default 1e-4)")
-    args, extra = ap.parse_known_args()
-    extra = [a for a in extra if a != "--"]
+    ap.add_argument("--check", action="store_true",
+                    help="exit with status 1 if a benchmark failed, an op lacks an implementation, or checksums disagree")
+    argv = sys.argv[1:]
+    extra = []
+    if "--" in argv:  # arguments for the benchmark binaries (with --run)
+        extra = argv[argv.index("--") + 1:]
+        argv = argv[:argv.index("--")]
+    args = ap.parse_args(argv)
 
     docs = []
     paths = []
@@ -278,6 +286,7 @@ def main():
     lines.append("| op | xform ns | glm ns | glm_simd ns | xform / best GLM |")
     lines.append("|---|---:|---:|---:|---:|")
     notes = []
+    failures = []
     for op in ops:
         row = {impl: results.get((op, impl)) for impl in IMPLS}
         ratio = "-"
@@ -295,11 +304,16 @@ def main():
             for impl, r in have[1:]:
                 scale = max(abs(ref.chk_scale or 0), abs(r.chk_scale or 0), 1e-30)
                 if abs(r.checksum - ref.checksum) > args.tolerance * scale:
+                    failures.append(op)
                     notes.append("- %s: output checksum of %s (%.6g) differs from %s's (%.6g): the results disagree"
                                  % (op, impl, r.checksum, ref_impl, ref.checksum))
         for impl in IMPLS:
             r = row[impl]
-            if r is not None and r.error:
+            if r is None:
+                failures.append(op)
+                notes.append("- %s/%s: missing" % (op, impl))
+            elif r.error:
+                failures.append(op)
                 notes.append("- %s/%s: %s" % (op, impl, r.error))
             if r is not None and r.cv is not None and r.cv > 0.10:
                 notes.append("- %s/%s: noisy, %.0f%% spread (cv) over the repetitions" % (op, impl, 100 * r.cv))
@@ -371,6 +385,9 @@ def main():
     if args.out:
         with open(args.out, "w") as f:
             f.write(text)
+    if args.check and failures:
+        print("bench_table.py --check: FAILED for %s" % ", ".join(sorted(set(failures))), file=sys.stderr)
+        sys.exit(1)
 
 
 if __name__ == "__main__":
