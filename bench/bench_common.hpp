@@ -245,6 +245,11 @@ inline void check_add(checksum& c, const rv3& r) noexcept {
 }
 
 // ---- timed loops: one noinline function per op and shape --------------------------------
+//
+// The trip count is a run-time value (see opaque()), as in user code over arrays: the compiler
+// cannot specialize a loop for exactly 1024 items. (With a known multiple of the vector width,
+// GCC 12's -O2 "very cheap" vectorizer would vectorize across items; with an unknown count it
+// does so only from -O3 on, where it can add an epilogue.)
 
 template <class A, class B, class O, class F>
 XFORM_BENCH_NOINLINE void map2(const A* __restrict a, const B* __restrict b, O* __restrict o, std::size_t n, F fn) {
@@ -299,6 +304,12 @@ auto generate(rng& r, std::size_t n, Gen gen, ToImpl to_impl) {
 struct pass_stats {
     std::size_t passes = 0, interrupted = 0;
 };
+
+/// `n`, hidden from the optimizer: no call of a timed loop sees a constant trip count.
+inline std::size_t opaque(std::size_t n) noexcept {
+    benchmark::DoNotOptimize(n);
+    return n;
+}
 
 /// The timed loop shared by every benchmark. Each pass: (untimed) `refresh(k)` copies source
 /// block k of the op's pool into the working buffers (hot in L1/L2) and poisons the working
@@ -391,7 +402,7 @@ void run_map2(benchmark::State& st, const char* op, GA ga, GB gb, F fn, ToImpl t
         auto b = generate<PB>(r, n, gb, to_impl);
         std::vector<O> o(n);
         poison(o.data(), n);
-        for (std::size_t k = 0; k < nb; ++k) map2(a.data() + k * kBlock, b.data() + k * kBlock, o.data() + k * kBlock, kBlock, fn);
+        for (std::size_t k = 0; k < nb; ++k) map2(a.data() + k * kBlock, b.data() + k * kBlock, o.data() + k * kBlock, opaque(kBlock), fn);
         return std::make_tuple(std::move(a), std::move(b), check_outputs(o.data(), n, to_pod, wrap));
     }();
     const auto& a = std::get<0>(pool);
@@ -407,7 +418,7 @@ void run_map2(benchmark::State& st, const char* op, GA ga, GB gb, F fn, ToImpl t
             std::memcpy(static_cast<void*>(wb.data()), b.data() + k * kBlock, kBlock * sizeof(B));
             poison(wo.data(), kBlock);
         },
-        [&] { map2(wa.data(), wb.data(), wo.data(), kBlock, fn); });
+        [&] { map2(wa.data(), wb.data(), wo.data(), opaque(kBlock), fn); });
     finish(st, passes, check_outputs(wo.data(), kBlock, to_pod, wrap), all);
 }
 
@@ -423,7 +434,7 @@ void run_map1(benchmark::State& st, const char* op, GA ga, F fn, ToImpl to_impl,
         auto a = generate<PA>(r, n, ga, to_impl);
         std::vector<O> o(n);
         poison(o.data(), n);
-        for (std::size_t k = 0; k < nb; ++k) map1(a.data() + k * kBlock, o.data() + k * kBlock, kBlock, fn);
+        for (std::size_t k = 0; k < nb; ++k) map1(a.data() + k * kBlock, o.data() + k * kBlock, opaque(kBlock), fn);
         return std::make_pair(std::move(a), check_outputs(o.data(), n, to_pod, wrap));
     }();
     const auto& a = pool.first;
@@ -436,7 +447,7 @@ void run_map1(benchmark::State& st, const char* op, GA ga, F fn, ToImpl to_impl,
             std::memcpy(static_cast<void*>(wa.data()), a.data() + k * kBlock, kBlock * sizeof(A));
             poison(wo.data(), kBlock);
         },
-        [&] { map1(wa.data(), wo.data(), kBlock, fn); });
+        [&] { map1(wa.data(), wo.data(), opaque(kBlock), fn); });
     finish(st, passes, check_outputs(wo.data(), kBlock, to_pod, wrap), all);
 }
 
@@ -455,7 +466,7 @@ void run_map_fixed(benchmark::State& st, const char* op, GM gm, GA ga, F fn, ToI
         auto a = generate<PA>(r, n, ga, to_impl);
         std::vector<O> o(n);
         poison(o.data(), n);
-        for (std::size_t k = 0; k < nb; ++k) map_fixed(m[k], a.data() + k * kBlock, o.data() + k * kBlock, kBlock, fn);
+        for (std::size_t k = 0; k < nb; ++k) map_fixed(m[k], a.data() + k * kBlock, o.data() + k * kBlock, opaque(kBlock), fn);
         return std::make_tuple(std::move(m), std::move(a), check_outputs(o.data(), n, to_pod, as_is{}));
     }();
     const auto& m = std::get<0>(pool);
@@ -471,7 +482,7 @@ void run_map_fixed(benchmark::State& st, const char* op, GM gm, GA ga, F fn, ToI
             std::memcpy(static_cast<void*>(wa.data()), a.data() + k * kBlock, kBlock * sizeof(A));
             poison(wo.data(), kBlock);
         },
-        [&] { map_fixed(wm, wa.data(), wo.data(), kBlock, fn); });
+        [&] { map_fixed(wm, wa.data(), wo.data(), opaque(kBlock), fn); });
     finish(st, passes, check_outputs(wo.data(), kBlock, to_pod, as_is{}), all);
 }
 
@@ -486,7 +497,7 @@ void run_chain(benchmark::State& st, const char* op, GA ga, Acc init, F fn, ToIm
         auto a = generate<PA>(r, n, ga, to_impl);
         std::vector<Acc> o(nb);
         poison(o.data(), nb);
-        for (std::size_t k = 0; k < nb; ++k) o[k] = chain(init, a.data() + k * kBlock, kBlock, fn);
+        for (std::size_t k = 0; k < nb; ++k) o[k] = chain(init, a.data() + k * kBlock, opaque(kBlock), fn);
         return std::make_pair(std::move(a), check_outputs(o.data(), nb, to_pod, as_is{}));
     }();
     const auto& a = pool.first;
@@ -500,7 +511,7 @@ void run_chain(benchmark::State& st, const char* op, GA ga, Acc init, F fn, ToIm
             poison(&wo, 1);
         },
         [&] {
-            wo = chain(init, wa.data(), kBlock, fn);
+            wo = chain(init, wa.data(), opaque(kBlock), fn);
             benchmark::DoNotOptimize(wo);
         });
     finish(st, passes, check_outputs(&wo, 1, to_pod, as_is{}), all);
