@@ -16,8 +16,8 @@ set(XFORM_BENCH_OPT_FLAGS "-O2 -march=native" CACHE STRING
 separate_arguments(_xform_bench_opts UNIX_COMMAND "${XFORM_BENCH_OPT_FLAGS}")
 
 if(NOT CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo|MinSizeRel)$")
-    message(WARNING "xform benchmarks: CMAKE_BUILD_TYPE is '${CMAKE_BUILD_TYPE}'; use Release "
-                    "(without NDEBUG, xform's precondition checks are compiled in)")
+    message(STATUS "xform benchmarks: CMAKE_BUILD_TYPE is '${CMAKE_BUILD_TYPE}': build them as Release to "
+                   "measure (without NDEBUG, xform's precondition checks are compiled in)")
 endif()
 
 # What the binaries print as their flags: the compile line's own flags, in order.
