@@ -74,6 +74,9 @@ const char* compiler_description() {
 void add_context() {
     benchmark::AddCustomContext("impl", impl::kName);
     benchmark::AddCustomContext("impl_simd", impl::simd_info());
+#if defined(XFORM_BENCH_IMPL_XFORM)
+    benchmark::AddCustomContext("xform_asserts", XFORM_ASSERTS_ENABLED ? "on (not a Release build)" : "off");
+#endif
     benchmark::AddCustomContext("compiler", compiler_description());
     benchmark::AddCustomContext("compiler_path", XFORM_BENCH_COMPILER);
     benchmark::AddCustomContext("flags", XFORM_BENCH_FLAGS);
