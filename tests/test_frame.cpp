@@ -393,7 +393,7 @@ TYPED_TEST(Frame, LookRotationMatchesGlmQuatLookAtRHForUnitForward) {
         const lmat3 ref = aim_frame_ld(2, 1, -xt::to_ld(f), xt::to_ld(up));
         XT_EXPECT_EPS(T, xt::quat_distance_up_to_sign(xt::lquat_from_lmat3(ref), q), 3);
     }
-    std::printf("[frame] %s: quat_look_rotation vs glm::quatLookAtRH, worst %.2Lf eps\n", type_name<T>(), worst / xt::eps<T>());
+    std::printf("[measured] %s: quat_look_rotation vs glm::quatLookAtRH, worst %.2Lf eps\n", type_name<T>(), worst / xt::eps<T>());
 }
 
 TYPED_TEST(Frame, LookAtMatchesGlmLookAtRH) {
@@ -421,7 +421,7 @@ TYPED_TEST(Frame, LookAtMatchesGlmLookAtRH) {
         EXPECT_NEAR(static_cast<double>(t.z), -static_cast<double>(xt::length(xt::to_ld(target) - xt::to_ld(eye))),
                     16 * static_cast<double>(std::numeric_limits<T>::epsilon() * scale));
     }
-    std::printf("[frame] %s: look_at vs glm::lookAtRH, worst %.2Lf eps of max(1, max |entry|)\n", type_name<T>(), worst / xt::eps<T>());
+    std::printf("[measured] %s: look_at vs glm::lookAtRH, worst %.2Lf eps of max(1, max |entry|)\n", type_name<T>(), worst / xt::eps<T>());
 }
 
 TYPED_TEST(Frame, LookRotationDoesNotNeedUnitForwardWhereGlmDoes) {
@@ -473,6 +473,9 @@ TYPED_TEST(Frame, LookRotationWithParallelUpHasTheDocumentedFallbackWhereGlmFail
     EXPECT_NEAR(static_cast<double>(glm::length(g)), std::sqrt(0.5), 1e-6);
     const glm::vec<3, T> gf = glm::mat3_cast(g) * glm::vec<3, T>(0, 0, -1);
     EXPECT_NEAR(static_cast<double>(glm::length(gf - glm::vec<3, T>(0, -1, 0))), std::sqrt(0.5), 1e-6);
+    std::printf("[glm defect] %s up parallel to forward: glm::lookAtRH gives NaN; glm::quatLookAtRH gives |q| = %.6f, "
+                "|R(-z) - forward| = %.6f\n",
+                type_name<T>(), static_cast<double>(glm::length(g)), static_cast<double>(glm::length(gf - glm::vec<3, T>(0, -1, 0))));
 }
 
 TYPED_TEST(Frame, LookRotationNearParallelUpStaysOrthogonalWhereGlmDoesNot) {
@@ -505,15 +508,16 @@ TYPED_TEST(Frame, LookRotationNearParallelUpStaysOrthogonalWhereGlmDoesNot) {
             const glm::mat<4, 4, T, glm::defaultp> gl = glm::lookAtRH(glm::vec<3, T>(0), xform::to_glm(f), xform::to_glm(up));
             worst_glm = std::fmax(worst_glm, xt::orthogonality_error(xform::linear_part(xform::from_glm(gl))));
         }
-        std::printf("[frame] %s up %.0Le rad from forward: xform orthogonality %.2Lf eps (to reference %.2Lf eps / delta); "
-                    "glm::lookAtRH orthogonality %.3Lg eps\n",
-                    type_name<T>(), d, worst / xt::eps<T>(), worst_ref / xt::eps<T>(), worst_glm / xt::eps<T>());
+        std::printf("[measured] %s look_rotation, up %.0Le rad from forward: orthogonality %.2Lf eps, to reference %.2Lf eps / delta\n",
+                    type_name<T>(), d, worst / xt::eps<T>(), worst_ref / xt::eps<T>());
+        std::printf("[glm defect] %s glm::lookAtRH, up %.0Le rad from forward: orthogonality %.3Lg eps\n", type_name<T>(), d,
+                    worst_glm / xt::eps<T>());
         // GLM's quatLookAtRH clamps |up x dir|^2 at 1e-5: below 3.2e-3 rad it is not a rotation
         const V f(0, -static_cast<T>(std::cos(d)), -static_cast<T>(std::sin(d)));
         const glm::qua<T, glm::defaultp> g = glm::quatLookAtRH(xform::to_glm(f), glm::vec<3, T>(0, 1, 0));
         const ld gnorm = xt::norm(xt::to_ld(xform::from_glm(g)));
         const glm::vec<3, T> gf = glm::mat3_cast(g) * glm::vec<3, T>(0, 0, -1);
-        std::printf("[frame] %s   glm::quatLookAtRH at %.0Le rad: |q| = %.6Lf, |R(-z) - forward| = %.3g\n", type_name<T>(), d, gnorm,
+        std::printf("[glm defect] %s glm::quatLookAtRH, up %.0Le rad from forward: |q| = %.6Lf, |R(-z) - forward| = %.3g\n", type_name<T>(), d, gnorm,
                     static_cast<double>(glm::length(gf - xform::to_glm(f))));
         if (d <= 1e-3L) {
             EXPECT_LT(gnorm, 0.82L) << "GLM's quatLookAtRH defect no longer reproduces";
@@ -616,7 +620,7 @@ TYPED_TEST(Frame, NearestRotationIsOrthogonalProperAndNearestAcrossRegimes) {
                 ++newton;
             }
         }
-        std::printf("[frame] %s %-28s orthogonality %.2Lf eps, to reference %.2Lf eps*kappa, to SVD route %.2Lf eps*kappa (kappa <= %.3Lg), "
+        std::printf("[measured] %s %-28s orthogonality %.2Lf eps, to reference %.2Lf eps*kappa, to SVD route %.2Lf eps*kappa (kappa <= %.3Lg), "
                     "Newton %d/%d, iterations <= %d\n",
                     type_name<T>(), g.name.c_str(), worst_orth / xt::eps<T>(), worst_ref / xt::eps<T>(), worst_svd / xt::eps<T>(),
                     worst_kappa, newton, n, max_iterations);
@@ -769,7 +773,7 @@ TYPED_TEST(Frame, PolarDecompositionReconstructsWithASymmetricStretch) {
                 EXPECT_NEAR(static_cast<double>(e.values.z), -static_cast<double>(sv.z), 8 * static_cast<double>(xt::eps<T>() * scale)) << g.name;
             }
         }
-        std::printf("[frame] %s polar %-28s |m - R S| <= %.2Lf eps |m|\n", type_name<T>(), g.name.c_str(), worst / xt::eps<T>());
+        std::printf("[measured] %s polar %-28s |m - R S| <= %.2Lf eps |m|\n", type_name<T>(), g.name.c_str(), worst / xt::eps<T>());
     }
     const xform::polar_result<T> z = xform::polar_decomposition(xform::mat3<T>::zero());
     EXPECT_EQ(z.rotation, xform::mat3<T>::identity());
@@ -814,7 +818,7 @@ TYPED_TEST(Frame, SvdReconstructsWithOrthogonalFactorsAndSortedValues) {
                 EXPECT_EQ(xt::det(xt::to_ld(s.u)) > 0, xt::det(ml) > 0) << g.name;
             }
         }
-        std::printf("[frame] %s svd %-28s reconstruction %.2Lf eps sigma_1, U %.2Lf eps, V %.2Lf eps, sigma %.2Lf eps sigma_1\n",
+        std::printf("[measured] %s svd %-28s reconstruction %.2Lf eps sigma_1, U %.2Lf eps, V %.2Lf eps, sigma %.2Lf eps sigma_1\n",
                     type_name<T>(), g.name.c_str(), worst_rec / xt::eps<T>(), worst_u / xt::eps<T>(), worst_v / xt::eps<T>(),
                     worst_sigma / xt::eps<T>());
     }
@@ -872,7 +876,7 @@ TYPED_TEST(Frame, GramSchmidtMatchesGlmOrthonormalize) {
         XT_EXPECT_EPS(T, xt::max_abs_diff(xt::normalize(xt::to_ld(m[0])), gs[0]), 2);  // column 0 kept
         EXPECT_EQ(xt::det(xt::to_ld(gs)) > 0, xt::det(xt::to_ld(m)) > 0);
     }
-    std::printf("[frame] %s: orthonormalize_gram_schmidt vs glm::orthonormalize, worst %.2Lf eps\n", type_name<T>(), worst / xt::eps<T>());
+    std::printf("[measured] %s: orthonormalize_gram_schmidt vs glm::orthonormalize, worst %.2Lf eps\n", type_name<T>(), worst / xt::eps<T>());
 }
 
 TYPED_TEST(Frame, GramSchmidtIsNotTheNearestRotation) {
@@ -893,7 +897,7 @@ TYPED_TEST(Frame, GramSchmidtIsNotTheNearestRotation) {
             worst = std::fmax(worst, d);
             EXPECT_LE(frobenius_distance2(ml, q), frobenius_distance2(ml, gs) + 8 * xt::eps<T>());
         }
-        std::printf("[frame] %s: Gram-Schmidt vs nearest rotation at noise %.0Le: mean %.4Lf rad, worst %.4Lf rad\n", type_name<T>(), noise,
+        std::printf("[measured] %s: Gram-Schmidt vs nearest rotation at noise %.0Le: mean %.4Lf rad, worst %.4Lf rad\n", type_name<T>(), noise,
                     sum / n, worst);
         EXPECT_GT(sum / n, noise / 4);  // GS's error is of the order of the noise itself
     }
@@ -904,6 +908,7 @@ TYPED_TEST(Frame, GramSchmidtEdgesCompleteDependentColumnsWhereGlmGivesNan) {
     using V = xform::vec3<T>;
     EXPECT_EQ(xform::orthonormalize_gram_schmidt(xform::mat3<T>::zero()), xform::mat3<T>::identity());
     EXPECT_TRUE(all_nan(xform::from_glm(glm::orthonormalize(xform::to_glm(xform::mat3<T>::zero())))));
+    std::printf("[glm defect] %s glm::orthonormalize: the zero matrix and dependent columns give NaN\n", type_name<T>());
     for (const xform::mat3<T>& m : {xform::mat3<T>(V(1, 2, 3), V(2, 4, 6), V(0, 0, 0)), xform::mat3<T>(V(0, 0, 0), V(0, 1, 0), V(0, 1, 0)),
                                      xform::mat3<T>(V(0, 0, 2), V(0, 0, 0), V(1, 0, 0))}) {
         const xform::mat3<T> gs = xform::orthonormalize_gram_schmidt(m);
@@ -949,7 +954,7 @@ TYPED_TEST(Frame, QuatFromMatrixNearestRecoversTheRotationOfAScaledMatrix) {
         const xform::quat<T> q4 = xform::quat_from_matrix_nearest(trs);
         EXPECT_EQ(q4, xform::quat_from_matrix_nearest(xform::linear_part(trs)));
     }
-    std::printf("[frame] %s: quat_from_matrix_nearest of scaled rotations, worst %.2Lf eps; glm::quat_cast(2.5 R): |1 - |q|| up to %.3Lf\n",
+    std::printf("[measured] %s: quat_from_matrix_nearest of scaled rotations, worst %.2Lf eps; glm::quat_cast(2.5 R): |1 - |q|| up to %.3Lf\n",
                 type_name<T>(), worst / xt::eps<T>(), worst_glm_norm);
     EXPECT_EQ(xform::quat_from_matrix_nearest(xform::mat3<T>::zero()), xform::quat<T>());
 }
