@@ -9,7 +9,8 @@
 # libbenchmark-dev python3 binutils, and clang-16 for --cxx clang++-16), as root or through sudo.
 # Output: the table on stdout and in <build dir>/bench_table.md; the raw results (Google Benchmark
 # JSON, one file per op and implementation) and console logs in <build dir>/results/.
-# A full run takes about two minutes on two cores.
+# A full run takes about 70 s on two cores from an empty build directory (under a minute when
+# already built).
 #
 # Options:
 #   --cxx COMPILER      C++ compiler (default: c++, i.e. GCC 12 on Debian 12)
