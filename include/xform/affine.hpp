@@ -58,17 +58,17 @@ template <class T>
 }
 /// Single-pair shears: `shearing_xy(h)` adds h * y to x, and so on.
 template <class T, std::enable_if_t<is_scalar_v<T>, int> = 0>
-[[nodiscard]] XFORM_HD constexpr mat3<T> shearing_xy(T h) noexcept { shear_factors<T> f; f.xy = h; return shearing(f); }
+[[nodiscard]] XFORM_HD constexpr mat3<T> shearing_xy(T h) noexcept { shear_factors<T> f; f.xy = h; return linear::shearing(f); }
 template <class T, std::enable_if_t<is_scalar_v<T>, int> = 0>
-[[nodiscard]] XFORM_HD constexpr mat3<T> shearing_xz(T h) noexcept { shear_factors<T> f; f.xz = h; return shearing(f); }
+[[nodiscard]] XFORM_HD constexpr mat3<T> shearing_xz(T h) noexcept { shear_factors<T> f; f.xz = h; return linear::shearing(f); }
 template <class T, std::enable_if_t<is_scalar_v<T>, int> = 0>
-[[nodiscard]] XFORM_HD constexpr mat3<T> shearing_yx(T h) noexcept { shear_factors<T> f; f.yx = h; return shearing(f); }
+[[nodiscard]] XFORM_HD constexpr mat3<T> shearing_yx(T h) noexcept { shear_factors<T> f; f.yx = h; return linear::shearing(f); }
 template <class T, std::enable_if_t<is_scalar_v<T>, int> = 0>
-[[nodiscard]] XFORM_HD constexpr mat3<T> shearing_yz(T h) noexcept { shear_factors<T> f; f.yz = h; return shearing(f); }
+[[nodiscard]] XFORM_HD constexpr mat3<T> shearing_yz(T h) noexcept { shear_factors<T> f; f.yz = h; return linear::shearing(f); }
 template <class T, std::enable_if_t<is_scalar_v<T>, int> = 0>
-[[nodiscard]] XFORM_HD constexpr mat3<T> shearing_zx(T h) noexcept { shear_factors<T> f; f.zx = h; return shearing(f); }
+[[nodiscard]] XFORM_HD constexpr mat3<T> shearing_zx(T h) noexcept { shear_factors<T> f; f.zx = h; return linear::shearing(f); }
 template <class T, std::enable_if_t<is_scalar_v<T>, int> = 0>
-[[nodiscard]] XFORM_HD constexpr mat3<T> shearing_zy(T h) noexcept { shear_factors<T> f; f.zy = h; return shearing(f); }
+[[nodiscard]] XFORM_HD constexpr mat3<T> shearing_zy(T h) noexcept { shear_factors<T> f; f.zy = h; return linear::shearing(f); }
 
 /// Rotation about x (slide 12): rows [1 0 0; 0 c -s; 0 s c]. Takes y to z for +90 degrees.
 template <class A, class T = angle_scalar_t<A>>

@@ -7,6 +7,7 @@
 #include <ostream>
 
 #include "angle.hpp"
+#include "bounds.hpp"
 #include "mat.hpp"
 #include "quat.hpp"
 
@@ -45,6 +46,15 @@ std::basic_ostream<C, Tr>& operator<<(std::basic_ostream<C, Tr>& os, const mat4<
 template <class C, class Tr, class T>
 std::basic_ostream<C, Tr>& operator<<(std::basic_ostream<C, Tr>& os, const quat<T>& q) {
     return os << "quat(x=" << q.x << ", y=" << q.y << ", z=" << q.z << ", w=" << q.w << ')';
+}
+/// Boxes print as [lo .. hi].
+template <class C, class Tr, class T>
+std::basic_ostream<C, Tr>& operator<<(std::basic_ostream<C, Tr>& os, const aabb<T>& b) {
+    return os << '[' << b.lo << " .. " << b.hi << ']';
+}
+template <class C, class Tr, class T>
+std::basic_ostream<C, Tr>& operator<<(std::basic_ostream<C, Tr>& os, const aabb2<T>& b) {
+    return os << '[' << b.lo << " .. " << b.hi << ']';
 }
 template <class C, class Tr, class T>
 std::basic_ostream<C, Tr>& operator<<(std::basic_ostream<C, Tr>& os, const rad<T>& a) { return os << a.value << " rad"; }

@@ -126,6 +126,16 @@ using vec3d = vec3<double>;
 using vec4f = vec4<float>;
 using vec4d = vec4<double>;
 
+/// True for vec2<T>, vec3<T> and vec4<T>: the generic vector functions below accept only these.
+template <class V>
+inline constexpr bool is_vec_v = false;
+template <class T>
+inline constexpr bool is_vec_v<vec2<T>> = true;
+template <class T>
+inline constexpr bool is_vec_v<vec3<T>> = true;
+template <class T>
+inline constexpr bool is_vec_v<vec4<T>> = true;
+
 // ---- component-wise arithmetic -------------------------------------------------------------
 
 template <class T>
@@ -288,7 +298,7 @@ template <class T>
 [[nodiscard]] XFORM_HD constexpr T cross(const vec2<T>& a, const vec2<T>& b) noexcept { return a.x * b.y - a.y * b.x; }
 
 /// Squared Euclidean length. Overflows to inf above sqrt(max) and underflows below sqrt(min).
-template <class V>
+template <class V, std::enable_if_t<is_vec_v<V>, int> = 0>
 [[nodiscard]] XFORM_HD constexpr typename V::value_type length_squared(const V& v) noexcept { return dot(v, v); }
 
 namespace detail {
@@ -303,7 +313,7 @@ XFORM_HD constexpr bool sq_norm_safe(T d) noexcept {
 /// Euclidean length, accurate for every finite input: sqrt(dot) when that neither underflows
 /// nor overflows, otherwise computed on the vector scaled by its largest component (so 1e-200
 /// and 1e200 in double, or denormals, give the right length). NaN in gives NaN; inf gives inf.
-template <class V>
+template <class V, std::enable_if_t<is_vec_v<V>, int> = 0>
 [[nodiscard]] XFORM_HD inline typename V::value_type length(const V& v) noexcept {
     using T = typename V::value_type;
     const T d = dot(v, v);
@@ -315,13 +325,13 @@ template <class V>
 }
 
 /// Distance between two points, |a - b|.
-template <class V>
+template <class V, std::enable_if_t<is_vec_v<V>, int> = 0>
 [[nodiscard]] XFORM_HD inline typename V::value_type distance(const V& a, const V& b) noexcept { return length(a - b); }
 
 /// Unit vector in the direction of v, accurate for every finite non-zero v (denormal and huge
 /// included). The zero vector gives the zero vector; NaN in any component gives NaN; an
 /// infinite component gives NaN. Use `try_normalize` to tell failure apart.
-template <class V>
+template <class V, std::enable_if_t<is_vec_v<V>, int> = 0>
 [[nodiscard]] XFORM_HD inline V normalize(const V& v) noexcept {
     using T = typename V::value_type;
     const T d = dot(v, v);
@@ -333,7 +343,7 @@ template <class V>
 }
 
 /// Linear interpolation a + t (b - a); exact at t = 0, and at t = 1 for finite inputs.
-template <class V>
+template <class V, std::enable_if_t<is_vec_v<V>, int> = 0>
 [[nodiscard]] XFORM_HD constexpr V lerp(const V& a, const V& b, typename V::value_type t) noexcept {
     using T = typename V::value_type;
     return a * (T(1) - t) + b * t;
@@ -352,7 +362,7 @@ template <class T>
 /// Approximate equality with a tolerance in units of epsilon:
 /// max_i |a_i - b_i| <= tol_eps * eps * max(1, max_i |a_i|, max_i |b_i|)
 /// (absolute near zero, relative for large values). NaN anywhere gives false.
-template <class V>
+template <class V, std::enable_if_t<is_vec_v<V>, int> = 0>
 [[nodiscard]] XFORM_HD constexpr bool approx_equal(const V& a, const V& b, typename V::value_type tol_eps = 4) noexcept {
     using T = typename V::value_type;
     const T scale = detail::max_nan(T(1), detail::max_nan(max_abs(a), max_abs(b)));

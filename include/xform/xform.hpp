@@ -36,6 +36,13 @@
 #include "inverse.hpp"
 #include "affine.hpp"
 #include "projection.hpp"
+#include "frame.hpp"
+#include "decompose.hpp"
+#include "rigid.hpp"
+#include "trs.hpp"
+#include "bounds.hpp"
+#include "euler.hpp"
+#include "interpolate.hpp"
 #include "io.hpp"
 
 #endif // XFORM_XFORM_HPP
