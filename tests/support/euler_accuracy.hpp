@@ -489,7 +489,7 @@ std::vector<row> measure_euler() {
             for (int i = 0; i < 64; ++i)
                 gen.cases.push_back({o, lang_rad(r.uniform(-pi, pi)), lang_rad(r.uniform(-pi, pi)), lang_rad(r.uniform(-pi, pi))});
         cr.push_back(gen);
-        comp_regime big{"angles beyond 2 pi (|angle| < 20 pi)", {}};
+        comp_regime big{"angles beyond 2 pi (up to 20 pi)", {}};
         for (int o = 0; o < 24; ++o)
             for (int i = 0; i < 32; ++i)
                 big.cases.push_back({o, lang_rad(r.uniform(-20 * pi, 20 * pi)), lang_rad(r.uniform(-20 * pi, 20 * pi)),
