@@ -65,6 +65,23 @@
 #endif
 
 // ---------------------------------------------------------------------------------------------
+// XFORM_INLINE forces inlining of the small hot operators (vector arithmetic, matrix and
+// quaternion products), which GCC at -O2 and Clang otherwise keep out of line inside larger
+// products. XFORM_COLD marks rarely taken fallbacks (under/overflow rescaling) so they stay out
+// of the hot path.
+// ---------------------------------------------------------------------------------------------
+#if defined(__CUDACC__)
+#define XFORM_INLINE __forceinline__
+#define XFORM_COLD __noinline__
+#elif defined(__GNUC__) || defined(__clang__)
+#define XFORM_INLINE inline __attribute__((always_inline))
+#define XFORM_COLD __attribute__((cold, noinline))
+#else
+#define XFORM_INLINE inline
+#define XFORM_COLD
+#endif
+
+// ---------------------------------------------------------------------------------------------
 // Fast math breaks the NaN and infinity guarantees documented throughout xform.
 // ---------------------------------------------------------------------------------------------
 #if defined(__FAST_MATH__) && !defined(XFORM_ALLOW_FAST_MATH)

@@ -157,42 +157,42 @@ template <class T>
 // ---- element-wise arithmetic ---------------------------------------------------------------
 
 template <class T>
-[[nodiscard]] XFORM_HD constexpr mat2<T> operator+(const mat2<T>& a, const mat2<T>& b) noexcept { return {a[0] + b[0], a[1] + b[1]}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat2<T> operator+(const mat2<T>& a, const mat2<T>& b) noexcept { return {a[0] + b[0], a[1] + b[1]}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr mat3<T> operator+(const mat3<T>& a, const mat3<T>& b) noexcept { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat3<T> operator+(const mat3<T>& a, const mat3<T>& b) noexcept { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr mat4<T> operator+(const mat4<T>& a, const mat4<T>& b) noexcept {
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat4<T> operator+(const mat4<T>& a, const mat4<T>& b) noexcept {
     return {a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]};
 }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr mat2<T> operator-(const mat2<T>& a, const mat2<T>& b) noexcept { return {a[0] - b[0], a[1] - b[1]}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat2<T> operator-(const mat2<T>& a, const mat2<T>& b) noexcept { return {a[0] - b[0], a[1] - b[1]}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr mat3<T> operator-(const mat3<T>& a, const mat3<T>& b) noexcept { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat3<T> operator-(const mat3<T>& a, const mat3<T>& b) noexcept { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr mat4<T> operator-(const mat4<T>& a, const mat4<T>& b) noexcept {
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat4<T> operator-(const mat4<T>& a, const mat4<T>& b) noexcept {
     return {a[0] - b[0], a[1] - b[1], a[2] - b[2], a[3] - b[3]};
 }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr mat2<T> operator-(const mat2<T>& a) noexcept { return {-a[0], -a[1]}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat2<T> operator-(const mat2<T>& a) noexcept { return {-a[0], -a[1]}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr mat3<T> operator-(const mat3<T>& a) noexcept { return {-a[0], -a[1], -a[2]}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat3<T> operator-(const mat3<T>& a) noexcept { return {-a[0], -a[1], -a[2]}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr mat4<T> operator-(const mat4<T>& a) noexcept { return {-a[0], -a[1], -a[2], -a[3]}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat4<T> operator-(const mat4<T>& a) noexcept { return {-a[0], -a[1], -a[2], -a[3]}; }
 
 template <class T>
-[[nodiscard]] XFORM_HD constexpr mat2<T> operator*(const mat2<T>& a, type_identity_t<T> s) noexcept { return {a[0] * s, a[1] * s}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat2<T> operator*(const mat2<T>& a, type_identity_t<T> s) noexcept { return {a[0] * s, a[1] * s}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr mat3<T> operator*(const mat3<T>& a, type_identity_t<T> s) noexcept { return {a[0] * s, a[1] * s, a[2] * s}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat3<T> operator*(const mat3<T>& a, type_identity_t<T> s) noexcept { return {a[0] * s, a[1] * s, a[2] * s}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr mat4<T> operator*(const mat4<T>& a, type_identity_t<T> s) noexcept {
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat4<T> operator*(const mat4<T>& a, type_identity_t<T> s) noexcept {
     return {a[0] * s, a[1] * s, a[2] * s, a[3] * s};
 }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr mat2<T> operator*(type_identity_t<T> s, const mat2<T>& a) noexcept { return a * s; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat2<T> operator*(type_identity_t<T> s, const mat2<T>& a) noexcept { return a * s; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr mat3<T> operator*(type_identity_t<T> s, const mat3<T>& a) noexcept { return a * s; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat3<T> operator*(type_identity_t<T> s, const mat3<T>& a) noexcept { return a * s; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr mat4<T> operator*(type_identity_t<T> s, const mat4<T>& a) noexcept { return a * s; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat4<T> operator*(type_identity_t<T> s, const mat4<T>& a) noexcept { return a * s; }
 
 /// Exact element-wise equality (IEEE).
 template <class T>
@@ -217,23 +217,23 @@ template <class T>
 
 /// Matrix times column vector.
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec2<T> operator*(const mat2<T>& m, const vec2<T>& v) noexcept { return m[0] * v.x + m[1] * v.y; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec2<T> operator*(const mat2<T>& m, const vec2<T>& v) noexcept { return m[0] * v.x + m[1] * v.y; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec3<T> operator*(const mat3<T>& m, const vec3<T>& v) noexcept {
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec3<T> operator*(const mat3<T>& m, const vec3<T>& v) noexcept {
     return m[0] * v.x + m[1] * v.y + m[2] * v.z;
 }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec4<T> operator*(const mat4<T>& m, const vec4<T>& v) noexcept {
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec4<T> operator*(const mat4<T>& m, const vec4<T>& v) noexcept {
     return m[0] * v.x + m[1] * v.y + m[2] * v.z + m[3] * v.w;
 }
 
 /// Matrix product; `a * b` applies b first.
 template <class T>
-[[nodiscard]] XFORM_HD constexpr mat2<T> operator*(const mat2<T>& a, const mat2<T>& b) noexcept { return {a * b[0], a * b[1]}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat2<T> operator*(const mat2<T>& a, const mat2<T>& b) noexcept { return {a * b[0], a * b[1]}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr mat3<T> operator*(const mat3<T>& a, const mat3<T>& b) noexcept { return {a * b[0], a * b[1], a * b[2]}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat3<T> operator*(const mat3<T>& a, const mat3<T>& b) noexcept { return {a * b[0], a * b[1], a * b[2]}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr mat4<T> operator*(const mat4<T>& a, const mat4<T>& b) noexcept {
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat4<T> operator*(const mat4<T>& a, const mat4<T>& b) noexcept {
     return {a * b[0], a * b[1], a * b[2], a * b[3]};
 }
 template <class T>
@@ -252,11 +252,11 @@ template <class T>
 // ---- transpose, trace, determinant ---------------------------------------------------------
 
 template <class T>
-[[nodiscard]] XFORM_HD constexpr mat2<T> transpose(const mat2<T>& m) noexcept { return {m.row(0), m.row(1)}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat2<T> transpose(const mat2<T>& m) noexcept { return {m.row(0), m.row(1)}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr mat3<T> transpose(const mat3<T>& m) noexcept { return {m.row(0), m.row(1), m.row(2)}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat3<T> transpose(const mat3<T>& m) noexcept { return {m.row(0), m.row(1), m.row(2)}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr mat4<T> transpose(const mat4<T>& m) noexcept { return {m.row(0), m.row(1), m.row(2), m.row(3)}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat4<T> transpose(const mat4<T>& m) noexcept { return {m.row(0), m.row(1), m.row(2), m.row(3)}; }
 
 template <class T>
 [[nodiscard]] XFORM_HD constexpr T trace(const mat2<T>& m) noexcept { return m[0].x + m[1].y; }

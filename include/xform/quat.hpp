@@ -51,17 +51,17 @@ using quatd = quat<double>;
 // ---- linear-space arithmetic ----------------------------------------------------------------
 
 template <class T>
-[[nodiscard]] XFORM_HD constexpr quat<T> operator+(const quat<T>& a, const quat<T>& b) noexcept { return quat<T>(a.vec() + b.vec(), a.w + b.w); }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr quat<T> operator+(const quat<T>& a, const quat<T>& b) noexcept { return quat<T>(a.vec() + b.vec(), a.w + b.w); }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr quat<T> operator-(const quat<T>& a, const quat<T>& b) noexcept { return quat<T>(a.vec() - b.vec(), a.w - b.w); }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr quat<T> operator-(const quat<T>& a, const quat<T>& b) noexcept { return quat<T>(a.vec() - b.vec(), a.w - b.w); }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr quat<T> operator-(const quat<T>& a) noexcept { return quat<T>(-a.vec(), -a.w); }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr quat<T> operator-(const quat<T>& a) noexcept { return quat<T>(-a.vec(), -a.w); }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr quat<T> operator*(const quat<T>& a, type_identity_t<T> s) noexcept { return quat<T>(a.vec() * s, a.w * s); }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr quat<T> operator*(const quat<T>& a, type_identity_t<T> s) noexcept { return quat<T>(a.vec() * s, a.w * s); }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr quat<T> operator*(type_identity_t<T> s, const quat<T>& a) noexcept { return a * s; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr quat<T> operator*(type_identity_t<T> s, const quat<T>& a) noexcept { return a * s; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr quat<T> operator/(const quat<T>& a, type_identity_t<T> s) noexcept { return quat<T>(a.vec() / s, a.w / s); }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr quat<T> operator/(const quat<T>& a, type_identity_t<T> s) noexcept { return quat<T>(a.vec() / s, a.w / s); }
 
 /// Exact component-wise equality (IEEE). q and -q are different quaternions but the same
 /// rotation: see `same_rotation`.
@@ -77,7 +77,7 @@ template <class T>
 /// Hamilton product: (a.w b.v + b.w a.v + a.v x b.v, a.w b.w - a.v . b.v); i*j = k.
 /// For unit quaternions `a * b` is the rotation that applies b first, then a.
 template <class T>
-[[nodiscard]] XFORM_HD constexpr quat<T> operator*(const quat<T>& a, const quat<T>& b) noexcept {
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr quat<T> operator*(const quat<T>& a, const quat<T>& b) noexcept {
     return quat<T>::from_xyzw(a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,  //
                               a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,  //
                               a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w,  //
@@ -88,19 +88,37 @@ XFORM_HD constexpr quat<T>& operator*=(quat<T>& a, const quat<T>& b) noexcept { 
 
 /// Conjugate (-v, w); the inverse rotation for a unit quaternion.
 template <class T>
-[[nodiscard]] XFORM_HD constexpr quat<T> conjugate(const quat<T>& q) noexcept { return quat<T>(-q.vec(), q.w); }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr quat<T> conjugate(const quat<T>& q) noexcept { return quat<T>(-q.vec(), q.w); }
 
 /// Four-dimensional dot product.
 template <class T>
-[[nodiscard]] XFORM_HD constexpr T dot(const quat<T>& a, const quat<T>& b) noexcept { return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr T dot(const quat<T>& a, const quat<T>& b) noexcept { return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w; }
 
 /// |q|^2 = x^2 + y^2 + z^2 + w^2 (the "norm" of some texts; see `norm` for |q|).
 template <class T>
-[[nodiscard]] XFORM_HD constexpr T norm_squared(const quat<T>& q) noexcept { return dot(q, q); }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr T norm_squared(const quat<T>& q) noexcept { return dot(q, q); }
 
 /// |q|, accurate for every finite q (scaled when the square would under- or overflow).
 template <class T>
 [[nodiscard]] XFORM_HD inline T norm(const quat<T>& q) noexcept { return length(q.xyzw()); }
+
+namespace detail {
+// The rare paths of `normalize` and `inverse`: |q|^2 under- or overflows, or q is zero or NaN.
+template <class T>
+XFORM_HD XFORM_COLD quat<T> normalize_rescaled(const quat<T>& q) noexcept {
+    if (q.x == T(0) && q.y == T(0) && q.z == T(0) && q.w == T(0)) return quat<T>();
+    const vec4<T> n = normalize(q.xyzw());
+    if (n.x == T(0) && n.y == T(0) && n.z == T(0) && n.w == T(0)) return quat<T>();
+    return quat<T>::from_xyzw(n.x, n.y, n.z, n.w);
+}
+template <class T>
+XFORM_HD XFORM_COLD quat<T> inverse_rescaled(const quat<T>& q) noexcept {
+    const T m = max_abs(q.xyzw());
+    if (m == T(0)) return quat<T>::zero();
+    const quat<T> s = q / m;  // 1/q = (1/m) * 1/(q/m)
+    return conjugate(s) / (dot(s, s) * m);
+}
+} // namespace detail
 
 /// q / |q|. The zero quaternion gives the identity (a documented fallback, as a rotation it is
 /// the only defined choice); NaN in gives NaN; an infinite component gives NaN.
@@ -108,10 +126,7 @@ template <class T>
 [[nodiscard]] XFORM_HD inline quat<T> normalize(const quat<T>& q) noexcept {
     const T d = dot(q, q);
     if (detail::sq_norm_safe(d)) return q * (T(1) / std::sqrt(d));
-    if (d == T(0) && q.x == T(0) && q.y == T(0) && q.z == T(0) && q.w == T(0)) return quat<T>();
-    const vec4<T> n = normalize(q.xyzw());
-    if (n.x == T(0) && n.y == T(0) && n.z == T(0) && n.w == T(0)) return quat<T>();
-    return quat<T>::from_xyzw(n.x, n.y, n.z, n.w);
+    return detail::normalize_rescaled(q);
 }
 
 /// Multiplicative inverse conj(q) / |q|^2; equals the conjugate for unit q. The zero
@@ -120,24 +135,21 @@ template <class T>
 [[nodiscard]] XFORM_HD inline quat<T> inverse(const quat<T>& q) noexcept {
     const T d = dot(q, q);
     if (detail::sq_norm_safe(d)) return conjugate(q) / d;
-    const T m = max_abs(q.xyzw());
-    if (m == T(0)) return quat<T>::zero();
-    const quat<T> s = q / m;  // 1/q = (1/m) * 1/(q/m)
-    return conjugate(s) / (dot(s, s) * m);
+    return detail::inverse_rescaled(q);
 }
 
 /// Rotates v by the unit quaternion q: q (v, 0) q*, computed as t = 2 q.v x v,
 /// v' = v + w t + q.v x t (15 multiplies). For non-unit q the result is not scaled by |q|^2
 /// as the sandwich would be, but is not a rotation either: normalize q first.
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec3<T> rotate(const quat<T>& q, const vec3<T>& v) noexcept {
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec3<T> rotate(const quat<T>& q, const vec3<T>& v) noexcept {
     const vec3<T> u = q.vec();
     const vec3<T> t = cross(u, v) * T(2);
     return v + t * q.w + cross(u, t);
 }
 /// The group action: `q * v` rotates v by the unit quaternion q (same as `rotate(q, v)`).
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec3<T> operator*(const quat<T>& q, const vec3<T>& v) noexcept { return rotate(q, v); }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec3<T> operator*(const quat<T>& q, const vec3<T>& v) noexcept { return rotate(q, v); }
 
 // ---- double cover -----------------------------------------------------------------------------
 

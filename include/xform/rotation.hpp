@@ -57,18 +57,10 @@ XFORM_HD constexpr mat3<T> mat3_from_unit_quat(const vec3<T>& u, T w) noexcept {
 }
 } // namespace detail
 
-/// The rotation matrix of q, exact in its scale: the non-reduced form
-/// (w^2 + x^2 - y^2 - z^2, 2(xy + wz), ...) divided by |q|^2, so a slightly non-unit q gives a
-/// rotation within 4 eps, and R(q) == R(-q) exactly. The zero quaternion gives the identity (as
-/// `normalize` does); a q whose |q|^2 would under- or overflow is normalized first; NaN gives NaN.
+namespace detail {
+// The non-reduced rotation matrix of q divided by n = |q|^2.
 template <class T>
-[[nodiscard]] XFORM_HD inline mat3<T> to_mat3(const quat<T>& q0) noexcept {
-    quat<T> q = q0;
-    T n = dot(q, q);
-    if (!detail::sq_norm_safe(n)) {
-        q = normalize(q);  // zero -> identity, NaN -> NaN, tiny/huge -> unit
-        n = dot(q, q);
-    }
+XFORM_HD XFORM_INLINE mat3<T> mat3_from_quat_scaled(const quat<T>& q, T n) noexcept {
     const T s = T(1) / n;
     const T xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z, ww = q.w * q.w;
     const T xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
@@ -77,6 +69,23 @@ template <class T>
     return {{((ww + xx) - (yy + zz)) * s, (xy + wz) * s2, (xz - wy) * s2},
             {(xy - wz) * s2, ((ww + yy) - (xx + zz)) * s, (yz + wx) * s2},
             {(xz + wy) * s2, (yz - wx) * s2, ((ww + zz) - (xx + yy)) * s}};
+}
+template <class T>
+XFORM_HD XFORM_COLD mat3<T> mat3_from_quat_rescaled(const quat<T>& q0) noexcept {
+    const quat<T> q = normalize(q0);  // zero -> identity, NaN -> NaN, tiny/huge -> unit
+    return mat3_from_quat_scaled(q, dot(q, q));
+}
+} // namespace detail
+
+/// The rotation matrix of q, exact in its scale: the non-reduced form
+/// (w^2 + x^2 - y^2 - z^2, 2(xy + wz), ...) divided by |q|^2, so a slightly non-unit q gives a
+/// rotation within 4 eps, and R(q) == R(-q) exactly. The zero quaternion gives the identity (as
+/// `normalize` does); a q whose |q|^2 would under- or overflow is normalized first; NaN gives NaN.
+template <class T>
+[[nodiscard]] XFORM_HD inline mat3<T> to_mat3(const quat<T>& q) noexcept {
+    const T n = dot(q, q);
+    if (detail::sq_norm_safe(n)) return detail::mat3_from_quat_scaled(q, n);
+    return detail::mat3_from_quat_rescaled(q);
 }
 
 /// The 4x4 homogeneous rotation of q: `to_mat3(q)` embedded, no translation.
@@ -115,7 +124,7 @@ template <class T>
         const T k = T(0.5) / s;
         q = quat<T>::from_xyzw((r[2].x + r[0].z) * k, (r[2].y + r[1].z) * k, s * T(0.5), (r[0].y - r[1].x) * k);
     }
-    return q.w < T(0) ? -q : q;
+    return q * std::copysign(T(1), q.w);  // w >= 0, branch-free (a coin toss for random input)
 }
 
 /// `to_quat` of the linear part of a 4x4 rotation (translation and last row ignored).

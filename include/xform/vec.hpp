@@ -139,102 +139,102 @@ inline constexpr bool is_vec_v<vec4<T>> = true;
 // ---- component-wise arithmetic -------------------------------------------------------------
 
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec2<T> operator+(const vec2<T>& a, const vec2<T>& b) noexcept { return {a.x + b.x, a.y + b.y}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec2<T> operator+(const vec2<T>& a, const vec2<T>& b) noexcept { return {a.x + b.x, a.y + b.y}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec3<T> operator+(const vec3<T>& a, const vec3<T>& b) noexcept { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec3<T> operator+(const vec3<T>& a, const vec3<T>& b) noexcept { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec4<T> operator+(const vec4<T>& a, const vec4<T>& b) noexcept { return {a.x + b.x, a.y + b.y, a.z + b.z, a.w + b.w}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec4<T> operator+(const vec4<T>& a, const vec4<T>& b) noexcept { return {a.x + b.x, a.y + b.y, a.z + b.z, a.w + b.w}; }
 
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec2<T> operator-(const vec2<T>& a, const vec2<T>& b) noexcept { return {a.x - b.x, a.y - b.y}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec2<T> operator-(const vec2<T>& a, const vec2<T>& b) noexcept { return {a.x - b.x, a.y - b.y}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec3<T> operator-(const vec3<T>& a, const vec3<T>& b) noexcept { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec3<T> operator-(const vec3<T>& a, const vec3<T>& b) noexcept { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec4<T> operator-(const vec4<T>& a, const vec4<T>& b) noexcept { return {a.x - b.x, a.y - b.y, a.z - b.z, a.w - b.w}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec4<T> operator-(const vec4<T>& a, const vec4<T>& b) noexcept { return {a.x - b.x, a.y - b.y, a.z - b.z, a.w - b.w}; }
 
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec2<T> operator-(const vec2<T>& a) noexcept { return {-a.x, -a.y}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec2<T> operator-(const vec2<T>& a) noexcept { return {-a.x, -a.y}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec3<T> operator-(const vec3<T>& a) noexcept { return {-a.x, -a.y, -a.z}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec3<T> operator-(const vec3<T>& a) noexcept { return {-a.x, -a.y, -a.z}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec4<T> operator-(const vec4<T>& a) noexcept { return {-a.x, -a.y, -a.z, -a.w}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec4<T> operator-(const vec4<T>& a) noexcept { return {-a.x, -a.y, -a.z, -a.w}; }
 
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec2<T> operator*(const vec2<T>& a, type_identity_t<T> s) noexcept { return {a.x * s, a.y * s}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec2<T> operator*(const vec2<T>& a, type_identity_t<T> s) noexcept { return {a.x * s, a.y * s}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec3<T> operator*(const vec3<T>& a, type_identity_t<T> s) noexcept { return {a.x * s, a.y * s, a.z * s}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec3<T> operator*(const vec3<T>& a, type_identity_t<T> s) noexcept { return {a.x * s, a.y * s, a.z * s}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec4<T> operator*(const vec4<T>& a, type_identity_t<T> s) noexcept { return {a.x * s, a.y * s, a.z * s, a.w * s}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec4<T> operator*(const vec4<T>& a, type_identity_t<T> s) noexcept { return {a.x * s, a.y * s, a.z * s, a.w * s}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec2<T> operator*(type_identity_t<T> s, const vec2<T>& a) noexcept { return a * s; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec2<T> operator*(type_identity_t<T> s, const vec2<T>& a) noexcept { return a * s; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec3<T> operator*(type_identity_t<T> s, const vec3<T>& a) noexcept { return a * s; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec3<T> operator*(type_identity_t<T> s, const vec3<T>& a) noexcept { return a * s; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec4<T> operator*(type_identity_t<T> s, const vec4<T>& a) noexcept { return a * s; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec4<T> operator*(type_identity_t<T> s, const vec4<T>& a) noexcept { return a * s; }
 
 /// Division by a scalar divides each component (IEEE semantics: by zero gives inf or NaN).
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec2<T> operator/(const vec2<T>& a, type_identity_t<T> s) noexcept { return {a.x / s, a.y / s}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec2<T> operator/(const vec2<T>& a, type_identity_t<T> s) noexcept { return {a.x / s, a.y / s}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec3<T> operator/(const vec3<T>& a, type_identity_t<T> s) noexcept { return {a.x / s, a.y / s, a.z / s}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec3<T> operator/(const vec3<T>& a, type_identity_t<T> s) noexcept { return {a.x / s, a.y / s, a.z / s}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec4<T> operator/(const vec4<T>& a, type_identity_t<T> s) noexcept { return {a.x / s, a.y / s, a.z / s, a.w / s}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec4<T> operator/(const vec4<T>& a, type_identity_t<T> s) noexcept { return {a.x / s, a.y / s, a.z / s, a.w / s}; }
 
 template <class T>
-XFORM_HD constexpr vec2<T>& operator+=(vec2<T>& a, const vec2<T>& b) noexcept { return a = a + b; }
+XFORM_HD XFORM_INLINE constexpr vec2<T>& operator+=(vec2<T>& a, const vec2<T>& b) noexcept { return a = a + b; }
 template <class T>
-XFORM_HD constexpr vec3<T>& operator+=(vec3<T>& a, const vec3<T>& b) noexcept { return a = a + b; }
+XFORM_HD XFORM_INLINE constexpr vec3<T>& operator+=(vec3<T>& a, const vec3<T>& b) noexcept { return a = a + b; }
 template <class T>
-XFORM_HD constexpr vec4<T>& operator+=(vec4<T>& a, const vec4<T>& b) noexcept { return a = a + b; }
+XFORM_HD XFORM_INLINE constexpr vec4<T>& operator+=(vec4<T>& a, const vec4<T>& b) noexcept { return a = a + b; }
 template <class T>
-XFORM_HD constexpr vec2<T>& operator-=(vec2<T>& a, const vec2<T>& b) noexcept { return a = a - b; }
+XFORM_HD XFORM_INLINE constexpr vec2<T>& operator-=(vec2<T>& a, const vec2<T>& b) noexcept { return a = a - b; }
 template <class T>
-XFORM_HD constexpr vec3<T>& operator-=(vec3<T>& a, const vec3<T>& b) noexcept { return a = a - b; }
+XFORM_HD XFORM_INLINE constexpr vec3<T>& operator-=(vec3<T>& a, const vec3<T>& b) noexcept { return a = a - b; }
 template <class T>
-XFORM_HD constexpr vec4<T>& operator-=(vec4<T>& a, const vec4<T>& b) noexcept { return a = a - b; }
+XFORM_HD XFORM_INLINE constexpr vec4<T>& operator-=(vec4<T>& a, const vec4<T>& b) noexcept { return a = a - b; }
 template <class T>
-XFORM_HD constexpr vec2<T>& operator*=(vec2<T>& a, type_identity_t<T> s) noexcept { return a = a * s; }
+XFORM_HD XFORM_INLINE constexpr vec2<T>& operator*=(vec2<T>& a, type_identity_t<T> s) noexcept { return a = a * s; }
 template <class T>
-XFORM_HD constexpr vec3<T>& operator*=(vec3<T>& a, type_identity_t<T> s) noexcept { return a = a * s; }
+XFORM_HD XFORM_INLINE constexpr vec3<T>& operator*=(vec3<T>& a, type_identity_t<T> s) noexcept { return a = a * s; }
 template <class T>
-XFORM_HD constexpr vec4<T>& operator*=(vec4<T>& a, type_identity_t<T> s) noexcept { return a = a * s; }
+XFORM_HD XFORM_INLINE constexpr vec4<T>& operator*=(vec4<T>& a, type_identity_t<T> s) noexcept { return a = a * s; }
 template <class T>
-XFORM_HD constexpr vec2<T>& operator/=(vec2<T>& a, type_identity_t<T> s) noexcept { return a = a / s; }
+XFORM_HD XFORM_INLINE constexpr vec2<T>& operator/=(vec2<T>& a, type_identity_t<T> s) noexcept { return a = a / s; }
 template <class T>
-XFORM_HD constexpr vec3<T>& operator/=(vec3<T>& a, type_identity_t<T> s) noexcept { return a = a / s; }
+XFORM_HD XFORM_INLINE constexpr vec3<T>& operator/=(vec3<T>& a, type_identity_t<T> s) noexcept { return a = a / s; }
 template <class T>
-XFORM_HD constexpr vec4<T>& operator/=(vec4<T>& a, type_identity_t<T> s) noexcept { return a = a / s; }
+XFORM_HD XFORM_INLINE constexpr vec4<T>& operator/=(vec4<T>& a, type_identity_t<T> s) noexcept { return a = a / s; }
 
 /// Exact component-wise equality (IEEE: NaN != NaN, -0 == +0).
 template <class T>
-[[nodiscard]] XFORM_HD constexpr bool operator==(const vec2<T>& a, const vec2<T>& b) noexcept { return a.x == b.x && a.y == b.y; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr bool operator==(const vec2<T>& a, const vec2<T>& b) noexcept { return a.x == b.x && a.y == b.y; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr bool operator==(const vec3<T>& a, const vec3<T>& b) noexcept { return a.x == b.x && a.y == b.y && a.z == b.z; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr bool operator==(const vec3<T>& a, const vec3<T>& b) noexcept { return a.x == b.x && a.y == b.y && a.z == b.z; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr bool operator==(const vec4<T>& a, const vec4<T>& b) noexcept { return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr bool operator==(const vec4<T>& a, const vec4<T>& b) noexcept { return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr bool operator!=(const vec2<T>& a, const vec2<T>& b) noexcept { return !(a == b); }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr bool operator!=(const vec2<T>& a, const vec2<T>& b) noexcept { return !(a == b); }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr bool operator!=(const vec3<T>& a, const vec3<T>& b) noexcept { return !(a == b); }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr bool operator!=(const vec3<T>& a, const vec3<T>& b) noexcept { return !(a == b); }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr bool operator!=(const vec4<T>& a, const vec4<T>& b) noexcept { return !(a == b); }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr bool operator!=(const vec4<T>& a, const vec4<T>& b) noexcept { return !(a == b); }
 
 // ---- named component-wise operations ------------------------------------------------------
 
 /// Component-wise (Hadamard) product.
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec2<T> cwise_mul(const vec2<T>& a, const vec2<T>& b) noexcept { return {a.x * b.x, a.y * b.y}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec2<T> cwise_mul(const vec2<T>& a, const vec2<T>& b) noexcept { return {a.x * b.x, a.y * b.y}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec3<T> cwise_mul(const vec3<T>& a, const vec3<T>& b) noexcept { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec3<T> cwise_mul(const vec3<T>& a, const vec3<T>& b) noexcept { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec4<T> cwise_mul(const vec4<T>& a, const vec4<T>& b) noexcept { return {a.x * b.x, a.y * b.y, a.z * b.z, a.w * b.w}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec4<T> cwise_mul(const vec4<T>& a, const vec4<T>& b) noexcept { return {a.x * b.x, a.y * b.y, a.z * b.z, a.w * b.w}; }
 /// Component-wise quotient (IEEE semantics for zero divisors).
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec2<T> cwise_div(const vec2<T>& a, const vec2<T>& b) noexcept { return {a.x / b.x, a.y / b.y}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec2<T> cwise_div(const vec2<T>& a, const vec2<T>& b) noexcept { return {a.x / b.x, a.y / b.y}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec3<T> cwise_div(const vec3<T>& a, const vec3<T>& b) noexcept { return {a.x / b.x, a.y / b.y, a.z / b.z}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec3<T> cwise_div(const vec3<T>& a, const vec3<T>& b) noexcept { return {a.x / b.x, a.y / b.y, a.z / b.z}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec4<T> cwise_div(const vec4<T>& a, const vec4<T>& b) noexcept { return {a.x / b.x, a.y / b.y, a.z / b.z, a.w / b.w}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec4<T> cwise_div(const vec4<T>& a, const vec4<T>& b) noexcept { return {a.x / b.x, a.y / b.y, a.z / b.z, a.w / b.w}; }
 
 namespace detail {
 // min/max that propagate NaN from either argument (std::min does not).
@@ -248,33 +248,33 @@ XFORM_HD constexpr T abs(T a) noexcept { return a < T(0) ? -a : (a == T(0) ? T(0
 
 /// Component-wise minimum; a NaN in either argument gives NaN in that component.
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec2<T> cwise_min(const vec2<T>& a, const vec2<T>& b) noexcept { return {detail::min_nan(a.x, b.x), detail::min_nan(a.y, b.y)}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec2<T> cwise_min(const vec2<T>& a, const vec2<T>& b) noexcept { return {detail::min_nan(a.x, b.x), detail::min_nan(a.y, b.y)}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec3<T> cwise_min(const vec3<T>& a, const vec3<T>& b) noexcept { return {detail::min_nan(a.x, b.x), detail::min_nan(a.y, b.y), detail::min_nan(a.z, b.z)}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec3<T> cwise_min(const vec3<T>& a, const vec3<T>& b) noexcept { return {detail::min_nan(a.x, b.x), detail::min_nan(a.y, b.y), detail::min_nan(a.z, b.z)}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec4<T> cwise_min(const vec4<T>& a, const vec4<T>& b) noexcept { return {detail::min_nan(a.x, b.x), detail::min_nan(a.y, b.y), detail::min_nan(a.z, b.z), detail::min_nan(a.w, b.w)}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec4<T> cwise_min(const vec4<T>& a, const vec4<T>& b) noexcept { return {detail::min_nan(a.x, b.x), detail::min_nan(a.y, b.y), detail::min_nan(a.z, b.z), detail::min_nan(a.w, b.w)}; }
 /// Component-wise maximum; a NaN in either argument gives NaN in that component.
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec2<T> cwise_max(const vec2<T>& a, const vec2<T>& b) noexcept { return {detail::max_nan(a.x, b.x), detail::max_nan(a.y, b.y)}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec2<T> cwise_max(const vec2<T>& a, const vec2<T>& b) noexcept { return {detail::max_nan(a.x, b.x), detail::max_nan(a.y, b.y)}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec3<T> cwise_max(const vec3<T>& a, const vec3<T>& b) noexcept { return {detail::max_nan(a.x, b.x), detail::max_nan(a.y, b.y), detail::max_nan(a.z, b.z)}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec3<T> cwise_max(const vec3<T>& a, const vec3<T>& b) noexcept { return {detail::max_nan(a.x, b.x), detail::max_nan(a.y, b.y), detail::max_nan(a.z, b.z)}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec4<T> cwise_max(const vec4<T>& a, const vec4<T>& b) noexcept { return {detail::max_nan(a.x, b.x), detail::max_nan(a.y, b.y), detail::max_nan(a.z, b.z), detail::max_nan(a.w, b.w)}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec4<T> cwise_max(const vec4<T>& a, const vec4<T>& b) noexcept { return {detail::max_nan(a.x, b.x), detail::max_nan(a.y, b.y), detail::max_nan(a.z, b.z), detail::max_nan(a.w, b.w)}; }
 /// Component-wise absolute value (|-0| = +0).
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec2<T> cwise_abs(const vec2<T>& a) noexcept { return {detail::abs(a.x), detail::abs(a.y)}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec2<T> cwise_abs(const vec2<T>& a) noexcept { return {detail::abs(a.x), detail::abs(a.y)}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec3<T> cwise_abs(const vec3<T>& a) noexcept { return {detail::abs(a.x), detail::abs(a.y), detail::abs(a.z)}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec3<T> cwise_abs(const vec3<T>& a) noexcept { return {detail::abs(a.x), detail::abs(a.y), detail::abs(a.z)}; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec4<T> cwise_abs(const vec4<T>& a) noexcept { return {detail::abs(a.x), detail::abs(a.y), detail::abs(a.z), detail::abs(a.w)}; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec4<T> cwise_abs(const vec4<T>& a) noexcept { return {detail::abs(a.x), detail::abs(a.y), detail::abs(a.z), detail::abs(a.w)}; }
 
 /// Largest absolute component (NaN if any component is NaN).
 template <class T>
-[[nodiscard]] XFORM_HD constexpr T max_abs(const vec2<T>& a) noexcept { return detail::max_nan(detail::abs(a.x), detail::abs(a.y)); }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr T max_abs(const vec2<T>& a) noexcept { return detail::max_nan(detail::abs(a.x), detail::abs(a.y)); }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr T max_abs(const vec3<T>& a) noexcept { return detail::max_nan(detail::max_nan(detail::abs(a.x), detail::abs(a.y)), detail::abs(a.z)); }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr T max_abs(const vec3<T>& a) noexcept { return detail::max_nan(detail::max_nan(detail::abs(a.x), detail::abs(a.y)), detail::abs(a.z)); }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr T max_abs(const vec4<T>& a) noexcept {
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr T max_abs(const vec4<T>& a) noexcept {
     return detail::max_nan(detail::max_nan(detail::abs(a.x), detail::abs(a.y)), detail::max_nan(detail::abs(a.z), detail::abs(a.w)));
 }
 
@@ -282,24 +282,24 @@ template <class T>
 
 /// Dot product.
 template <class T>
-[[nodiscard]] XFORM_HD constexpr T dot(const vec2<T>& a, const vec2<T>& b) noexcept { return a.x * b.x + a.y * b.y; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr T dot(const vec2<T>& a, const vec2<T>& b) noexcept { return a.x * b.x + a.y * b.y; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr T dot(const vec3<T>& a, const vec3<T>& b) noexcept { return a.x * b.x + a.y * b.y + a.z * b.z; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr T dot(const vec3<T>& a, const vec3<T>& b) noexcept { return a.x * b.x + a.y * b.y + a.z * b.z; }
 template <class T>
-[[nodiscard]] XFORM_HD constexpr T dot(const vec4<T>& a, const vec4<T>& b) noexcept { return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr T dot(const vec4<T>& a, const vec4<T>& b) noexcept { return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w; }
 
 /// Right-handed cross product: cross(x, y) = z.
 template <class T>
-[[nodiscard]] XFORM_HD constexpr vec3<T> cross(const vec3<T>& a, const vec3<T>& b) noexcept {
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec3<T> cross(const vec3<T>& a, const vec3<T>& b) noexcept {
     return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 /// 2D cross product (the z component of the 3D one): a.x b.y - a.y b.x.
 template <class T>
-[[nodiscard]] XFORM_HD constexpr T cross(const vec2<T>& a, const vec2<T>& b) noexcept { return a.x * b.y - a.y * b.x; }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr T cross(const vec2<T>& a, const vec2<T>& b) noexcept { return a.x * b.y - a.y * b.x; }
 
 /// Squared Euclidean length. Overflows to inf above sqrt(max) and underflows below sqrt(min).
 template <class V, std::enable_if_t<is_vec_v<V>, int> = 0>
-[[nodiscard]] XFORM_HD constexpr typename V::value_type length_squared(const V& v) noexcept { return dot(v, v); }
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr typename V::value_type length_squared(const V& v) noexcept { return dot(v, v); }
 
 namespace detail {
 // True when a squared norm d can be used directly: neither underflowed nor overflowed.
@@ -310,18 +310,34 @@ XFORM_HD constexpr bool sq_norm_safe(T d) noexcept {
 }
 } // namespace detail
 
+namespace detail {
+// The rare paths of `length` and `normalize`: the vector scaled by its largest component.
+template <class V>
+XFORM_HD XFORM_COLD typename V::value_type length_rescaled(const V& v) noexcept {
+    using T = typename V::value_type;
+    const T m = max_abs(v);
+    if (!(m > T(0)) || m > std::numeric_limits<T>::max()) return m;  // zero, NaN or inf
+    const V s = v / m;
+    return m * std::sqrt(dot(s, s));
+}
+template <class V>
+XFORM_HD XFORM_COLD V normalize_rescaled(const V& v) noexcept {
+    using T = typename V::value_type;
+    const T m = max_abs(v);
+    if (m == T(0)) return v;
+    const V s = v / m;  // NaN stays NaN; inf / inf gives NaN
+    return s / std::sqrt(dot(s, s));
+}
+} // namespace detail
+
 /// Euclidean length, accurate for every finite input: sqrt(dot) when that neither underflows
 /// nor overflows, otherwise computed on the vector scaled by its largest component (so 1e-200
 /// and 1e200 in double, or denormals, give the right length). NaN in gives NaN; inf gives inf.
 template <class V, std::enable_if_t<is_vec_v<V>, int> = 0>
 [[nodiscard]] XFORM_HD inline typename V::value_type length(const V& v) noexcept {
-    using T = typename V::value_type;
-    const T d = dot(v, v);
+    const auto d = dot(v, v);
     if (detail::sq_norm_safe(d)) return std::sqrt(d);
-    const T m = max_abs(v);
-    if (!(m > T(0)) || m > std::numeric_limits<T>::max()) return m;  // zero, NaN or inf
-    const V s = v / m;
-    return m * std::sqrt(dot(s, s));
+    return detail::length_rescaled(v);
 }
 
 /// Distance between two points, |a - b|.
@@ -330,21 +346,18 @@ template <class V, std::enable_if_t<is_vec_v<V>, int> = 0>
 
 /// Unit vector in the direction of v, accurate for every finite non-zero v (denormal and huge
 /// included). The zero vector gives the zero vector; NaN in any component gives NaN; an
-/// infinite component gives NaN. Use `try_normalize` to tell failure apart.
+/// infinite component gives NaN.
 template <class V, std::enable_if_t<is_vec_v<V>, int> = 0>
 [[nodiscard]] XFORM_HD inline V normalize(const V& v) noexcept {
     using T = typename V::value_type;
     const T d = dot(v, v);
     if (detail::sq_norm_safe(d)) return v * (T(1) / std::sqrt(d));
-    const T m = max_abs(v);
-    if (m == T(0)) return v;
-    const V s = v / m;  // NaN stays NaN; inf / inf gives NaN
-    return s / std::sqrt(dot(s, s));
+    return detail::normalize_rescaled(v);
 }
 
 /// Linear interpolation a + t (b - a); exact at t = 0, and at t = 1 for finite inputs.
 template <class V, std::enable_if_t<is_vec_v<V>, int> = 0>
-[[nodiscard]] XFORM_HD constexpr V lerp(const V& a, const V& b, typename V::value_type t) noexcept {
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr V lerp(const V& a, const V& b, typename V::value_type t) noexcept {
     using T = typename V::value_type;
     return a * (T(1) - t) + b * t;
 }
@@ -363,7 +376,7 @@ template <class T>
 /// max_i |a_i - b_i| <= tol_eps * eps * max(1, max_i |a_i|, max_i |b_i|)
 /// (absolute near zero, relative for large values). NaN anywhere gives false.
 template <class V, std::enable_if_t<is_vec_v<V>, int> = 0>
-[[nodiscard]] XFORM_HD constexpr bool approx_equal(const V& a, const V& b, typename V::value_type tol_eps = 4) noexcept {
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr bool approx_equal(const V& a, const V& b, typename V::value_type tol_eps = 4) noexcept {
     using T = typename V::value_type;
     const T scale = detail::max_nan(T(1), detail::max_nan(max_abs(a), max_abs(b)));
     return max_abs(a - b) <= tol_eps * std::numeric_limits<T>::epsilon() * scale;
