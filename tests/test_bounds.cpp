@@ -310,14 +310,6 @@ bool all_infinite(const B& b) {
     return true;
 }
 
-// Names the typed instantiations float and double (and gives TYPED_TEST_SUITE its third
-// argument, which clang's C++17 -Wpedantic asks for).
-struct scalar_names {
-    template <class T>
-    static std::string GetName(int) {
-        return std::is_same_v<T, float> ? "float" : "double";
-    }
-};
 template <class T>
 const char* type_name() {
     return std::is_same_v<T, float> ? "float" : "double";
@@ -325,28 +317,28 @@ const char* type_name() {
 
 template <class T>
 class BoundsBasics : public ::testing::Test {};
-TYPED_TEST_SUITE(BoundsBasics, xt::Scalars, scalar_names);
+TYPED_TEST_SUITE(BoundsBasics, xt::Scalars, xt::ScalarNames);
 template <class T>
 class BoundsPredicates : public ::testing::Test {};
-TYPED_TEST_SUITE(BoundsPredicates, xt::Scalars, scalar_names);
+TYPED_TEST_SUITE(BoundsPredicates, xt::Scalars, xt::ScalarNames);
 template <class T>
 class BoundsMeasures : public ::testing::Test {};
-TYPED_TEST_SUITE(BoundsMeasures, xt::Scalars, scalar_names);
+TYPED_TEST_SUITE(BoundsMeasures, xt::Scalars, xt::ScalarNames);
 template <class T>
 class BoundsNaN : public ::testing::Test {};
-TYPED_TEST_SUITE(BoundsNaN, xt::Scalars, scalar_names);
+TYPED_TEST_SUITE(BoundsNaN, xt::Scalars, xt::ScalarNames);
 template <class T>
 class BoundsTransform : public ::testing::Test {};
-TYPED_TEST_SUITE(BoundsTransform, xt::Scalars, scalar_names);
+TYPED_TEST_SUITE(BoundsTransform, xt::Scalars, xt::ScalarNames);
 template <class T>
 class BoundsProject : public ::testing::Test {};
-TYPED_TEST_SUITE(BoundsProject, xt::Scalars, scalar_names);
+TYPED_TEST_SUITE(BoundsProject, xt::Scalars, xt::ScalarNames);
 template <class T>
 class Bounds2D : public ::testing::Test {};
-TYPED_TEST_SUITE(Bounds2D, xt::Scalars, scalar_names);
+TYPED_TEST_SUITE(Bounds2D, xt::Scalars, xt::ScalarNames);
 template <class T>
 class BoundsConstexpr : public ::testing::Test {};
-TYPED_TEST_SUITE(BoundsConstexpr, xt::Scalars, scalar_names);
+TYPED_TEST_SUITE(BoundsConstexpr, xt::Scalars, xt::ScalarNames);
 
 // The unit box [0, 1]^3 and its neighbours for the truth tables.
 template <class T>

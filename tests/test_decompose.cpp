@@ -26,7 +26,7 @@ using xt::lvec3;
 
 template <class T>
 class Decompose : public ::testing::Test {};
-TYPED_TEST_SUITE(Decompose, xt::Scalars);
+TYPED_TEST_SUITE(Decompose, xt::Scalars, xt::ScalarNames);
 
 // ---- local test helpers (kept here: tests/support has no committed equivalent yet) ----------
 

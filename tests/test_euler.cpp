@@ -28,7 +28,7 @@ using xt::euler::order_specs;
 
 template <class T>
 class Euler : public ::testing::Test {};
-TYPED_TEST_SUITE(Euler, xt::Scalars);
+TYPED_TEST_SUITE(Euler, xt::Scalars, xt::ScalarNames);
 
 template <class T>
 T nan() {

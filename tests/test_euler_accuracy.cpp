@@ -17,7 +17,7 @@ const std::vector<xt::acc::row>& rows() {
     static const std::vector<xt::acc::row> r = xt::acc::measure_euler<T>();
     return r;
 }
-TYPED_TEST_SUITE(EulerAccuracy, xt::Scalars);
+TYPED_TEST_SUITE(EulerAccuracy, xt::Scalars, xt::ScalarNames);
 
 TYPED_TEST(EulerAccuracy, EveryConversionWithinItsBoundInEveryRegime) {
     using T = TypeParam;
@@ -32,7 +32,7 @@ TYPED_TEST(EulerAccuracy, EveryConversionWithinItsBoundInEveryRegime) {
 TYPED_TEST(EulerAccuracy, TheSweepsCoverEveryRegimeAndEveryOrder) {
     using T = TypeParam;
     const auto regimes = xt::euler::extraction_regimes<T>(15);
-    ASSERT_EQ(regimes.size(), 15u);
+    ASSERT_EQ(regimes.size(), 16u);  // 15 + the band just under the lock threshold
     for (const auto& g : regimes) {
         bool seen[24] = {};
         for (const auto& k : g.cases) seen[k.order] = true;

@@ -29,17 +29,10 @@ template <class T>
 const char* type_name() {
     return sizeof(T) == 4 ? "float" : "double";
 }
-/// Names the typed instantiations "float" and "double" (ctest: `Frame/float.SvdEdges...`).
-struct scalar_names {
-    template <class T>
-    static std::string GetName(int) {
-        return type_name<T>();
-    }
-};
 
 template <class T>
 class Frame : public ::testing::Test {};
-TYPED_TEST_SUITE(Frame, xt::Scalars, scalar_names);
+TYPED_TEST_SUITE(Frame, xt::Scalars, xt::ScalarNames);
 
 template <class T>
 T nan() {

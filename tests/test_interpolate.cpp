@@ -24,7 +24,7 @@ using xt::lquat;
 
 template <class T>
 class Interpolate : public ::testing::Test {};
-TYPED_TEST_SUITE(Interpolate, xt::Scalars);
+TYPED_TEST_SUITE(Interpolate, xt::Scalars, xt::ScalarNames);
 
 // ---- local test helpers (kept here: tests/support has no committed equivalent yet) ----------
 

@@ -25,7 +25,7 @@ using xt::lvec3;
 
 template <class T>
 class Rigid : public ::testing::Test {};
-TYPED_TEST_SUITE(Rigid, xt::Scalars);
+TYPED_TEST_SUITE(Rigid, xt::Scalars, xt::ScalarNames);
 
 // ---- local test helpers (kept here: tests/support has no committed equivalent yet) ----------
 

@@ -16,7 +16,7 @@ using xt::ld;
 
 template <class T>
 class Rotation : public ::testing::Test {};
-TYPED_TEST_SUITE(Rotation, xt::Scalars);
+TYPED_TEST_SUITE(Rotation, xt::Scalars, xt::ScalarNames);
 
 template <class T>
 T nan() {
@@ -134,7 +134,7 @@ TYPED_TEST(Rotation, ToQuatOfMat4UsesTheLinearPart) {
     const xform::quat<T> q = xform::normalize(xform::quat<T>::from_xyzw(-1, 2, T(0.5), 3));
     xform::mat4<T> m = xform::to_mat4(q);
     m[3] = xform::vec4<T>(5, 6, 7, 1);
-    EXPECT_EQ(xform::to_quat(m), xform::to_quat(xform::to_mat3(q)));
+    EXPECT_TRUE(xform::approx_equal(xform::to_quat(m), xform::to_quat(xform::to_mat3(q)), 1));  // two inlined copies may round differently
 }
 
 TYPED_TEST(Rotation, ToQuatNanGivesNan) {

@@ -8,7 +8,7 @@ namespace {
 
 template <class T>
 class RotationAccuracy : public ::testing::Test {};
-TYPED_TEST_SUITE(RotationAccuracy, xt::Scalars);
+TYPED_TEST_SUITE(RotationAccuracy, xt::Scalars, xt::ScalarNames);
 
 TYPED_TEST(RotationAccuracy, EveryConversionWithinItsBoundInEveryRegime) {
     using T = TypeParam;

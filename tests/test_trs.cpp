@@ -24,7 +24,7 @@ using xt::lvec3;
 
 template <class T>
 class Trs : public ::testing::Test {};
-TYPED_TEST_SUITE(Trs, xt::Scalars);
+TYPED_TEST_SUITE(Trs, xt::Scalars, xt::ScalarNames);
 
 // ---- local test helpers (kept here: tests/support has no committed equivalent yet) ----------
 

@@ -157,6 +157,15 @@ XFORM_HD constexpr euler_angles<T> from_intrinsic(const frame& f, const euler_an
 // cosine-like parts, applying the lock policy and the parity of the third angle.
 template <class T>
 XFORM_HD inline euler_result<T> finish(const frame& f, T a, T b, T c, T lock_measure, bool lock) noexcept {
+    if (lock && !f.intrinsic) {
+        // The lock extraction put the whole locked rotation in the relabelled frame's third angle
+        // (a == 0). For an extrinsic order that angle is the *first* in sequence order, so move
+        // it to the relabelled first angle: at lock only a + k c is determined, k = +1 at
+        // b = +pi/2 (Tait-Bryan) or b = 0 (proper), -1 at b = -pi/2 or b = pi.
+        const T k = f.proper ? (b < half_pi_v<T> ? T(1) : T(-1)) : (b > T(0) ? T(1) : T(-1));
+        a = k * c;
+        c = T(0);
+    }
     if (f.proper) {
         // nothing to do for the sign: M = Rx(a) Ry(b) Rx(c) exactly
     } else {
@@ -206,8 +215,15 @@ template <class T>
 /// NaN gives NaN angles (and no lock flag).
 template <class T>
 [[nodiscard]] XFORM_HD inline euler_result<T> euler_from_mat3(euler_order order, const mat3<T>& r,
-                                                              type_identity_t<T> threshold_eps = 4) noexcept {
+                                                              type_identity_t<T> threshold_eps = 2) noexcept {
     const detail::frame f = detail::frame_of(order);
+    {  // NaN anywhere: NaN angles, no lock (not every entry is read on every path below)
+        const T sum = (r[0].x + r[0].y + r[0].z) + (r[1].x + r[1].y + r[1].z) + (r[2].x + r[2].y + r[2].z);
+        if (sum != sum) {
+            const T n = std::numeric_limits<T>::quiet_NaN();
+            return {{n, n, n}, n, false};
+        }
+    }
     const int ax[3] = {f.i, f.j, f.k};
     const T sg[3] = {T(1), T(1), static_cast<T>(f.s)};
     // M_rc = s_r s_c R(axis_r, axis_c)
@@ -245,9 +261,20 @@ template <class T>
 /// and lock policy as `euler_from_mat3`; right for non-unit q (scale-free); q and -q give the
 /// same angles. The zero quaternion gives zero angles; NaN gives NaN.
 template <class T>
-[[nodiscard]] XFORM_HD inline euler_result<T> euler_from_quat(euler_order order, const quat<T>& q,
-                                                              type_identity_t<T> threshold_eps = 4) noexcept {
+[[nodiscard]] XFORM_HD inline euler_result<T> euler_from_quat(euler_order order, const quat<T>& q0,
+                                                              type_identity_t<T> threshold_eps = 2) noexcept {
     const detail::frame f = detail::frame_of(order);
+    if (q0.x != q0.x || q0.y != q0.y || q0.z != q0.z || q0.w != q0.w) {
+        const T n = std::numeric_limits<T>::quiet_NaN();
+        return {{n, n, n}, n, false};
+    }
+    // One representative of {q, -q} (bitwise, signed zeros included), so that both give the same
+    // angles; rescaled where the products below would under- or overflow.
+    quat<T> q = canonical(q0);
+    if (!detail::sq_norm_safe(dot(q, q))) {
+        const T m = max_abs(q.xyzw());
+        if (m > T(0)) q = q / m;
+    }
     const T v[3] = {q.x, q.y, q.z};
     // quaternion of M: (x', y', z', w) = (q_i, q_j, s q_k, w)
     const T x = v[f.i], y = v[f.j], z = static_cast<T>(f.s) * v[f.k], w = q.w;
@@ -302,7 +329,7 @@ template <class T>
 /// The same rotation's angles in another order (through the quaternion).
 template <class T>
 [[nodiscard]] XFORM_HD inline euler_result<T> convert_euler(euler_order from, const euler_angles<T>& e, euler_order to,
-                                                            type_identity_t<T> threshold_eps = 4) noexcept {
+                                                            type_identity_t<T> threshold_eps = 2) noexcept {
     return euler_from_quat(to, euler_to_quat(from, e), threshold_eps);
 }
 
@@ -332,7 +359,7 @@ XFORM_HD inline euler_angles<T> shift_towards(const euler_angles<T>& e, const eu
 /// to `previous` is returned. Angles are not wrapped into the canonical ranges.
 template <class T>
 [[nodiscard]] XFORM_HD inline euler_angles<T> euler_nearest(euler_order order, const quat<T>& q, const euler_angles<T>& previous,
-                                                            type_identity_t<T> threshold_eps = 64) noexcept {
+                                                            type_identity_t<T> threshold_eps = 2) noexcept {
     const euler_result<T> r = euler_from_quat(order, q, threshold_eps);
     const detail::frame f = detail::frame_of(order);
     euler_angles<T> e = r.angles;
@@ -362,7 +389,7 @@ template <class T>
 /// by the equivalent triple (same rotation) nearest the one before it. `count` may be 0.
 template <class T>
 XFORM_HD inline void euler_unwrap(euler_order order, euler_angles<T>* angles, std::size_t count,
-                                  type_identity_t<T> threshold_eps = 64) noexcept {
+                                  type_identity_t<T> threshold_eps = 2) noexcept {
     for (std::size_t n = 1; n < count; ++n)
         angles[n] = euler_nearest(order, euler_to_quat(order, angles[n]), angles[n - 1], threshold_eps);
 }

@@ -173,7 +173,7 @@ inline lang exact_lock(const order_spec& s, int n) {
 
 /// The default `threshold_eps` of euler_from_mat3 / euler_from_quat / convert_euler, as documented
 /// in euler.hpp: the flag is checked against it wherever an extraction runs with the default.
-inline constexpr double default_threshold_eps = 4;
+inline constexpr double default_threshold_eps = 2;
 
 /// Everything the conformance suite demands of one extraction result.
 struct inspection {
@@ -294,6 +294,26 @@ inline euler_regime grid_regime(int step_deg) {
 
 /// Every regime of the extraction sweep, for type T: the grid in `grid_step_deg` steps (none for
 /// 0), and `outer` random (first, third) pairs per order and lock side in the near-lock regimes.
+/// Middle angles 0.5 .. 3.9 eps of T from each lock angle: the band under the default lock
+/// threshold (4 eps) where forcing the first angle to 0 costs up to twice the lock measure.
+template <class T>
+euler_regime lock_threshold_regime() {
+    euler_regime g{"at the lock threshold (0.5 .. 3.9 eps from lock)", input_kind::exact, {}};
+    rng r(211);
+    const ld pi = rng::pi();
+    for (int o = 0; o < 24; ++o) {
+        const order_spec& s = order_specs()[static_cast<std::size_t>(o)];
+        for (ld k : {0.5L, 1.0L, 1.5L, 2.0L, 2.5L, 3.0L, 3.5L, 3.9L})
+            for (ld b : near_lock_middles(s, k * eps<T>()))
+                for (int i = 0; i < 12; ++i) {
+                    // first angles near +-pi are the worst: the forced split is then furthest off
+                    const ld a = i < 4 ? (i % 2 ? 1 : -1) * (pi - r.uniform(0, 0.3L)) : r.uniform(-pi, pi);
+                    g.cases.push_back({o, lang_rad(a), lang_rad(b), lang_rad(r.uniform(-pi, pi))});
+                }
+    }
+    return g;
+}
+
 template <class T>
 std::vector<euler_regime> extraction_regimes(int grid_step_deg = 15, int outer = 12) {
     const ld pi = rng::pi();
@@ -401,6 +421,7 @@ std::vector<euler_regime> extraction_regimes(int grid_step_deg = 15, int outer =
         regs.push_back(std::move(gen));
         regs.push_back(std::move(lock));
     }
+    regs.push_back(lock_threshold_regime<T>());
     return regs;
 }
 

@@ -111,6 +111,15 @@ std::vector<lvec3> axis_regimes(rng& r, int n) {
 
 using Scalars = ::testing::Types<float, double>;
 
+/// Names typed-test instantiations "float" and "double" (`Rotation/float.ToMat3...`); also
+/// gives TYPED_TEST_SUITE its third argument, which clang in C++17 -Wpedantic requires.
+struct ScalarNames {
+    template <class T>
+    static std::string GetName(int) {
+        return sizeof(T) == sizeof(float) ? "float" : "double";
+    }
+};
+
 } // namespace xt
 
 #endif // XFORM_TEST_GENERATORS_HPP
