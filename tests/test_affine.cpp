@@ -138,8 +138,45 @@ TYPED_TEST(Affine, ShearMatchesSlides6And7WithAllSixFactors) {
     expect_rows<xform::mat3<T>, 3>(xform::linear::shearing(h), {{{1, 1, 2}, {3, 1, 4}, {5, 6, 1}}});
 }
 
-// (The single-pair 3D shears, linear::shearing_xy ... shearing_zy and their mat4 forms, do not
-// compile yet: the same ambiguous ADL call; their tests join this file with the fix.)
+// h_xy adds h_xy * y to x (the convention), and each single-pair form sets only its entry.
+TYPED_TEST(Affine, SinglePairShearHxyAddsHxyTimesYToX) {
+    using T = TypeParam;
+    const T h = T(0.75);
+    const xform::vec3<T> p(2, 4, 8);
+    EXPECT_EQ(xform::linear::shearing_xy(h) * p, xform::vec3<T>(2 + h * 4, 4, 8));
+    EXPECT_EQ(xform::linear::shearing_xz(h) * p, xform::vec3<T>(2 + h * 8, 4, 8));
+    EXPECT_EQ(xform::linear::shearing_yx(h) * p, xform::vec3<T>(2, 4 + h * 2, 8));
+    EXPECT_EQ(xform::linear::shearing_yz(h) * p, xform::vec3<T>(2, 4 + h * 8, 8));
+    EXPECT_EQ(xform::linear::shearing_zx(h) * p, xform::vec3<T>(2, 4, 8 + h * 2));
+    EXPECT_EQ(xform::linear::shearing_zy(h) * p, xform::vec3<T>(2, 4, 8 + h * 4));
+    EXPECT_EQ(xform::transform_point(xform::shearing_xy(h), p), xform::vec3<T>(2 + h * 4, 4, 8));
+    EXPECT_EQ(xform::transform_point(xform::shearing_zy(h), p), xform::vec3<T>(2, 4, 8 + h * 4));
+}
+
+TYPED_TEST(Affine, HomogeneousSinglePairShearsEmbedTheLinearOnes) {
+    using T = TypeParam;
+    const T h = T(-1.25);
+    EXPECT_EQ(xform::shearing_xy(h), xform::mat4<T>(xform::linear::shearing_xy(h)));
+    EXPECT_EQ(xform::shearing_xz(h), xform::mat4<T>(xform::linear::shearing_xz(h)));
+    EXPECT_EQ(xform::shearing_yx(h), xform::mat4<T>(xform::linear::shearing_yx(h)));
+    EXPECT_EQ(xform::shearing_yz(h), xform::mat4<T>(xform::linear::shearing_yz(h)));
+    EXPECT_EQ(xform::shearing_zx(h), xform::mat4<T>(xform::linear::shearing_zx(h)));
+    EXPECT_EQ(xform::shearing_zy(h), xform::mat4<T>(xform::linear::shearing_zy(h)));
+}
+
+// The single-pair forms against GLM's 3D shears on the identity (exact products):
+// shearX3D(I, s, t) = {yx = s, zx = t}, shearY3D = {xy = s, zy = t}, shearZ3D = {xz = s, yz = t}.
+TYPED_TEST(Affine, SinglePairShearsEqualGlmShear3DOnTheIdentity) {
+    using T = TypeParam;
+    const glm::mat<4, 4, T, glm::defaultp> id(1);
+    const T s = T(0.375);
+    EXPECT_EQ(xform::shearing_yx(s), xform::from_glm(glm::shearX3D(id, s, T(0))));
+    EXPECT_EQ(xform::shearing_zx(s), xform::from_glm(glm::shearX3D(id, T(0), s)));
+    EXPECT_EQ(xform::shearing_xy(s), xform::from_glm(glm::shearY3D(id, s, T(0))));
+    EXPECT_EQ(xform::shearing_zy(s), xform::from_glm(glm::shearY3D(id, T(0), s)));
+    EXPECT_EQ(xform::shearing_xz(s), xform::from_glm(glm::shearZ3D(id, s, T(0))));
+    EXPECT_EQ(xform::shearing_yz(s), xform::from_glm(glm::shearZ3D(id, T(0), s)));
+}
 
 // Slide 6, 2D: [1 h_xy 0; h_yx 1 0; 0 0 1].
 TYPED_TEST(Affine, Shear2DMatchesSlide6) {
@@ -213,7 +250,7 @@ TYPED_TEST(Affine, RotationAboutAnAxisMatchesLongDoubleRodrigues) {
         const ld e = xt::max_abs_diff(ref, xform::linear::rotation(axis, a));
         worst = std::fmax(worst, e / xt::eps<T>());
         XT_EXPECT_EPS(T, e, 8);
-        EXPECT_EQ(xform::linear_part(xform::rotation(axis, a)), xform::linear::rotation(axis, a));
+        EXPECT_TRUE(xform::approx_equal(xform::linear_part(xform::rotation(axis, a)), xform::linear::rotation(axis, a), 1));
     }
     std::printf("[measured] rotation(axis, angle)<%s>: worst entry error %.2Lf eps\n", tname<T>(), worst);
     const T a = T(0.7);
@@ -273,9 +310,12 @@ TEST(AffineAngles, RotationXOf90DegfLiteralIsFloatAndEqualsRadians) {
 TEST(AffineAngles, DegreeLiteralsConvertWhereAnAngleParameterIsAPlainT) {
     using namespace xform::literals;
     const xform::vec3d axis(0, 0, 1);
-    EXPECT_EQ(xform::rotation(axis, 90_deg), xform::rotation(axis, xform::radians(90.0)));
-    EXPECT_EQ(xform::rotate(xform::mat4f(), 90_degf, xform::vec3f(1, 0, 0)), xform::rotate(xform::mat4f(), xform::radians(90.0f), xform::vec3f(1, 0, 0)));
-    EXPECT_EQ(xform::h2d::rotation_about_point(90_deg, xform::vec2d(1, 2)), xform::h2d::rotation_about_point(xform::radians(90.0), xform::vec2d(1, 2)));
+    // (Within 1 eps rather than bitwise: FMA contraction may differ between the two call sites.)
+    EXPECT_TRUE(xform::approx_equal(xform::rotation(axis, 90_deg), xform::rotation(axis, xform::radians(90.0)), 1));
+    EXPECT_TRUE(xform::approx_equal(xform::rotate(xform::mat4f(), 90_degf, xform::vec3f(1, 0, 0)),
+                                    xform::rotate(xform::mat4f(), xform::radians(90.0f), xform::vec3f(1, 0, 0)), 1));
+    EXPECT_TRUE(xform::approx_equal(xform::h2d::rotation_about_point(90_deg, xform::vec2d(1, 2)),
+                                    xform::h2d::rotation_about_point(xform::radians(90.0), xform::vec2d(1, 2)), 1));
 }
 
 // ---- against GLM ------------------------------------------------------------------------------------
@@ -442,7 +482,8 @@ TYPED_TEST(Affine, RotateIsMTimesRotation) {
         const xform::mat4<T> m = random_mat4<T>(r);
         const xform::vec3<T> axis = random_unit<T>(r);
         const T a = static_cast<T>(r.uniform(-4, 4));
-        EXPECT_EQ(xform::rotate(m, a, axis), m * xform::rotation(axis, a));
+        // The same product; within 2 eps since FMA contraction may differ between call sites.
+        EXPECT_TRUE(xform::approx_equal(xform::rotate(m, a, axis), m * xform::rotation(axis, a), 2));
     }
 }
 TYPED_TEST(Affine, ShearIsMTimesShearing) {
@@ -453,7 +494,7 @@ TYPED_TEST(Affine, ShearIsMTimesShearing) {
         xform::shear_factors<T> h;
         h.xy = static_cast<T>(r.uniform(-1, 1)), h.xz = static_cast<T>(r.uniform(-1, 1)), h.yx = static_cast<T>(r.uniform(-1, 1));
         h.yz = static_cast<T>(r.uniform(-1, 1)), h.zx = static_cast<T>(r.uniform(-1, 1)), h.zy = static_cast<T>(r.uniform(-1, 1));
-        EXPECT_EQ(xform::shear(m, h), m * xform::shearing(h));
+        EXPECT_TRUE(xform::approx_equal(xform::shear(m, h), m * xform::shearing(h), 2));  // FMA: see RotateIsMTimesRotation
     }
 }
 TYPED_TEST(Affine, H2dTranslateScaleRotateAreMTimesTheBuilders) {
@@ -465,7 +506,7 @@ TYPED_TEST(Affine, H2dTranslateScaleRotateAreMTimesTheBuilders) {
         const T a = static_cast<T>(r.uniform(-4, 4));
         EXPECT_TRUE(xform::approx_equal(xform::h2d::translate(m, v), m * xform::h2d::translation(v), 1));
         EXPECT_EQ(xform::h2d::scale(m, v), m * xform::h2d::scaling(v));
-        EXPECT_EQ(xform::h2d::rotate(m, a), m * xform::h2d::rotation(a));
+        EXPECT_TRUE(xform::approx_equal(xform::h2d::rotate(m, a), m * xform::h2d::rotation(a), 2));
     }
 }
 // The helper's transform applies first: translate(scaling(2), t) moves a point by t, then scales.
@@ -507,7 +548,7 @@ TYPED_TEST(Affine, TransformVectorIgnoresTranslation) {
         xform::mat4<T> no_t = m;
         no_t[3] = xform::vec4<T>(0, 0, 0, 1);
         EXPECT_EQ(xform::transform_vector(m, v), xform::transform_vector(no_t, v));
-        EXPECT_EQ(xform::transform_vector(m, v), xform::linear_part(m) * v);
+        EXPECT_TRUE(xform::approx_equal(xform::transform_vector(m, v), xform::linear_part(m) * v, 2));
         EXPECT_EQ(xform::transform_vector(xform::translation(v), v), v);
     }
 }
@@ -550,7 +591,7 @@ TYPED_TEST(Affine, ProjectPointDividesByW) {
     EXPECT_GT(checked, 1000);
     // An affine m has w = 1: project_point is transform_point.
     const xform::mat4<T> aff = random_affine<T>(r);
-    EXPECT_EQ(xform::project_point(aff, xform::vec3<T>(1, -2, 3)), xform::transform_point(aff, xform::vec3<T>(1, -2, 3)));
+    EXPECT_TRUE(xform::approx_equal(xform::project_point(aff, xform::vec3<T>(1, -2, 3)), xform::transform_point(aff, xform::vec3<T>(1, -2, 3)), 2));
 }
 
 // Documented: at w == 0 the division gives infinities or NaN.
@@ -607,7 +648,11 @@ TYPED_TEST(Affine, TransformNormalIsTheNormalMatrixTimesN) {
     for (int i = 0; i < 200; ++i) {
         const xform::mat4<T> m = random_affine<T>(r);
         const xform::vec3<T> n = random_unit<T>(r);
-        EXPECT_EQ(xform::transform_normal(m, n), xform::normal_matrix(m) * n);
+        // Bitwise equal without FMA; with it, the cross products of the inverse transpose may be
+        // contracted differently at the two call sites, a difference of cond eps.
+        const xform::vec3<T> a = xform::transform_normal(m, n), b = xform::normal_matrix(m) * n;
+        const ld k = xt::cond_inf(xt::to_lmatn(xform::linear_part(m)));
+        XT_EXPECT_EPS(T, static_cast<ld>(xform::max_abs(a - b)) / (k * static_cast<ld>(xform::max_abs(b))), 4);
         // A rotation's normal matrix is the rotation: normals rotate like vectors.
         const xform::mat4<T> rot = xform::to_mat4(xt::from_ld<T>(r.unit_quat()));
         EXPECT_TRUE(xform::approx_equal(xform::transform_normal(rot, n), xform::transform_vector(rot, n), 8));
@@ -632,7 +677,7 @@ TYPED_TEST(Affine, H2dTransformPointVectorAndProjectMatchLongDouble) {
             XT_EXPECT_EPS(T, std::fabs(static_cast<ld>(x[row]) - (a.at(row, 0) * px + a.at(row, 1) * py + a.at(row, 2))) / mag, 3);
             XT_EXPECT_EPS(T, std::fabs(static_cast<ld>(v[row]) - (a.at(row, 0) * px + a.at(row, 1) * py)) / mag, 3);
         }
-        EXPECT_EQ(xform::h2d::project_point(m, p), x);  // w = 1 exactly for an affine m
+        EXPECT_TRUE(xform::approx_equal(xform::h2d::project_point(m, p), x, 2));  // w = 1 exactly for an affine m
     }
     xform::mat3<T> proj;
     proj[0].z = T(0.5);  // w = 1 + x / 2
@@ -711,8 +756,9 @@ TYPED_TEST(Affine, H2dRotationAboutPointFixesThePointAndRotatesOthers) {
 }
 
 // ---- reflections -----------------------------------------------------------------------------------
-// (The 3D reflections, linear::reflection and reflection(n, p), do not compile yet: an ambiguous
-// ADL call in affine.hpp, reported with this suite; their tests join this file with the fix.)
+// (The 3D reflections, linear::reflection and reflection(n, p), do not compile yet: linear::reflection
+// calls scaling_along unqualified, which ADL makes ambiguous with xform::scaling_along; reported
+// with this suite, their tests join this file with the fix.)
 
 // transform2's reflect2D reflects through a line through the origin.
 TYPED_TEST(Affine, H2dReflectionAgreesWithGlmReflect2D) {
@@ -746,6 +792,30 @@ TYPED_TEST(Affine, H2dReflectionIsAnInvolutionFixingItsLine) {
 
 // ---- scaling along an axis ---------------------------------------------------------------------------
 
+TYPED_TEST(Affine, ScalingAlongScalesTheAxisAndKeepsThePerpendicularPlane) {
+    using T = TypeParam;
+    SCOPED_TRACE(xt::seed_trace());
+    xt::rng r(71);
+    for (int i = 0; i < 500; ++i) {
+        const xform::vec3<T> n = random_unit<T>(r);
+        const T f = static_cast<T>(r.uniform(-4, 4));
+        const xform::mat3<T> m = xform::linear::scaling_along(n, f);
+        const ld scale = 1 + std::fabs(static_cast<ld>(f));
+        XT_EXPECT_EPS(T, xt::max_abs_diff(xt::to_ld(n) * static_cast<ld>(f), m * n) / scale, 6);
+        const xform::vec3<T> t = xt::from_ld<T>(xt::cross(xt::to_ld(n), r.unit_vector()));
+        XT_EXPECT_EPS(T, xt::max_abs_diff(xt::to_ld(t), m * t) / scale, 6);
+        // Against I + (f - 1) n n^T in long double, and det = f.
+        const xt::lvec3 nl = xt::to_ld(n);
+        xt::lmat3 ref;
+        for (int c = 0; c < 3; ++c)
+            for (int rr = 0; rr < 3; ++rr) ref.at(rr, c) += (static_cast<ld>(f) - 1) * nl[rr] * nl[c];
+        XT_EXPECT_EPS(T, xt::max_abs_diff(ref, m) / scale, 4);
+        XT_EXPECT_EPS(T, std::fabs(xt::determinant(xt::to_lmatn(m)) - static_cast<ld>(f)) / scale, 12);
+        EXPECT_TRUE(xform::approx_equal(xform::scaling_along(n, f), xform::mat4<T>(m), 1));
+    }
+    EXPECT_EQ(xform::linear::scaling_along(xform::vec3<T>(0, 1, 0), T(3)), xform::linear::scaling(xform::vec3<T>(1, 3, 1)));
+}
+
 // ---- constexpr ------------------------------------------------------------------------------------
 
 TYPED_TEST(Affine, BuildersWithoutCmathAreConstexpr) {
@@ -756,6 +826,9 @@ TYPED_TEST(Affine, BuildersWithoutCmathAreConstexpr) {
     static_assert(s[2].z == T(4), "scaling");
     static_assert(xform::scaling(T(5))[1].y == T(5), "uniform scaling");
     static_assert(xform::linear::scaling(T(3))[2].z == T(3), "linear scaling");
+    constexpr xform::mat4<T> sh = xform::shearing_zy(T(6));
+    static_assert(sh[1].z == T(6), "shearing_zy");
+    static_assert(xform::linear::shearing_xz(T(2))[2].x == T(2), "linear shearing_xz");
     constexpr xform::mat3<T> sa = xform::linear::scaling_along(xform::vec3<T>(1, 0, 0), T(3));
     static_assert(sa[0].x == T(3) && sa[1].y == T(1), "scaling_along");
     static_assert(xform::scaling_along(xform::vec3<T>(0, 0, 1), T(-2))[2].z == T(-2), "scaling_along (mat4)");
@@ -787,6 +860,8 @@ TYPED_TEST(Affine, BuildersPropagateNan) {
     xform::shear_factors<T> h;
     h.yz = q;
     EXPECT_EQ(xt::count_nan(xform::shearing(h)), 1);
+    EXPECT_EQ(xt::count_nan(xform::linear::shearing_yz(q)), 1);
+    EXPECT_EQ(xt::count_nan(xform::shearing_zx(q)), 1);
     EXPECT_EQ(xt::count_nan(xform::linear::rotation_x(q)), 4);
     EXPECT_EQ(xt::count_nan(xform::rotation_y(q)), 4);
     EXPECT_EQ(xt::count_nan(xform::rotation_z(q)), 4);

@@ -638,7 +638,7 @@ TYPED_TEST(Inverse, InverseTransposeIsTheTransposeOfTheInverse) {
         const ld k = xt::cond_inf(xt::to_lmatn(m)) * xt::eps<T>();
         EXPECT_LE(xt::rel_error(xt::to_lmatn(xform::transpose(xform::inverse(m))), xform::inverse_transpose(m)) / k, 4.0L);
         const xform::mat4<T> m4 = random_invertible<T, 4>(r);
-        EXPECT_EQ(xform::inverse_transpose(m4), xform::transpose(xform::inverse(m4)));
+        EXPECT_TRUE(xform::approx_equal(xform::inverse_transpose(m4), xform::transpose(xform::inverse(m4)), 1));
     }
 }
 
@@ -648,7 +648,7 @@ TYPED_TEST(Inverse, NormalMatrixIsTheInverseTransposeOfTheLinearPart) {
     for (int i = 0; i < 200; ++i) {
         const xform::mat4<T> m = random_affine<T>(r);
         const xform::mat3<T> n = xform::normal_matrix(m);
-        EXPECT_EQ(n, xform::inverse_transpose(xform::linear_part(m)));
+        EXPECT_TRUE(xform::approx_equal(n, xform::inverse_transpose(xform::linear_part(m)), 1));
         const xt::lmatn<3> l = xt::to_lmatn(xform::linear_part(m));
         EXPECT_LE(xt::rel_error(xt::transpose(xt::inverse(l)), n) / (xt::cond_inf(l) * xt::eps<T>()), 4.0L);
         // GLM: inverseTranspose of the upper-left 3x3.

@@ -250,8 +250,12 @@ TYPED_TEST(Projection, ReversedInfiniteZeroToOneSeparatesDistantDepths) {
     const xform::mat4<T> std_m = xform::perspective_infinite(T(1), T(1), n, depth_range::zero_to_one);
     const xform::mat4<T> rev_m = xform::perspective_infinite(T(1), T(1), n, depth_range::zero_to_one, depth_order::reversed);
     const T d1 = sizeof(T) == 4 ? T(1e5) : T(1e14), d2 = d1 * T(1.001);
-    EXPECT_EQ(xform::project_point(std_m, xform::vec3<T>(0, 0, -d1)).z, xform::project_point(std_m, xform::vec3<T>(0, 0, -d2)).z);
-    EXPECT_GT(xform::project_point(rev_m, xform::vec3<T>(0, 0, -d1)).z, xform::project_point(rev_m, xform::vec3<T>(0, 0, -d2)).z);
+    // Standard: 1 - n / d, the two depths 1e-3 n / d apart, far below the spacing of T near 1.
+    const T s1 = xform::project_point(std_m, xform::vec3<T>(0, 0, -d1)).z, s2 = xform::project_point(std_m, xform::vec3<T>(0, 0, -d2)).z;
+    EXPECT_LE(std::fabs(s2 - s1), std::numeric_limits<T>::epsilon());
+    // Reversed: n / d, the ratio of the two depths is 1.001 to full precision.
+    const T r1 = xform::project_point(rev_m, xform::vec3<T>(0, 0, -d1)).z, r2 = xform::project_point(rev_m, xform::vec3<T>(0, 0, -d2)).z;
+    XT_EXPECT_EPS(T, std::fabs(static_cast<ld>(r1) / static_cast<ld>(r2) - static_cast<ld>(d2) / static_cast<ld>(d1)), 4);
 }
 
 // perspective_infinite is the limit of perspective as far grows: entries within n / far.
