@@ -200,3 +200,33 @@ TEST(AngleLiterals, DegDoubleDoesNotConvertToFloat) {
     static_assert(!std::is_convertible_v<decltype(1.5_rad), float>);
     SUCCEED();
 }
+
+// ==== header bug (reported, pending a fix in include/xform/angle.hpp) ===========================
+// `-90_deg` does not compile (GCC: no match for operator-; Clang: invalid argument type), so
+// `rotation_x(-90_deg)` cannot be written: built-in operator candidates are not found through
+// deg<T>'s conversion function template. Fix: give deg<T> and rad<T> a unary minus returning
+// the same type. Detected here without breaking the build.
+
+namespace {
+template <class A, class = void>
+struct negatable : std::false_type {};
+template <class A>
+struct negatable<A, std::void_t<decltype(-std::declval<A>())>> : std::true_type {};
+
+template <class T, class A>
+T negated_radians(A a) {
+    if constexpr (negatable<A>::value) {
+        return -a;
+    } else {
+        return std::numeric_limits<T>::quiet_NaN();
+    }
+}
+} // namespace
+
+TEST(AngleLiterals, NegatedLiteralIsNegativeRadians) {
+    EXPECT_TRUE(negatable<xf::deg<double>>::value) << "-90_deg does not compile: deg<T> has no unary minus";
+    EXPECT_TRUE(negatable<xf::rad<float>>::value) << "-1.5_radf does not compile: rad<T> has no unary minus";
+    EXPECT_EQ(negated_radians<double>(90_deg), -xf::radians(90.0));
+    EXPECT_EQ(negated_radians<float>(90_degf), -xf::radians(90.0f));
+    EXPECT_EQ(negated_radians<double>(1.5_rad), -1.5);
+}

@@ -149,3 +149,15 @@ TEST_F(AssertHook, ConstantExpressionsStillCompileWithChecksOn) {
     static_assert(xf::mat3d()[1][1] == 1.0);
     EXPECT_EQ(g_record.calls, 0);
 }
+
+// ==== header bug (reported, pending a fix in include/xform/mat.hpp) ============================
+// config.hpp: "A handler that returns lets execution continue." vec's operator[] then returns a
+// valid member (z or w), but mat's operator[] returns cols[c] with c out of range: undefined
+// behaviour (UBSan: index 3 out of bounds for type 'vec3<double>[3]'). Fix: clamp the index
+// when asserts are enabled, e.g. `return cols[(c >= 0 && c < 3) ? c : 0];`.
+TEST_F(AssertHook, ReturningHandlerLetsMatrixIndexingContinueOnAColumn) {
+    xf::mat3d m;
+    const xf::vec3d& c = m[3];
+    EXPECT_EQ(g_record.calls, 1);
+    EXPECT_TRUE(&c >= &m.cols[0] && &c <= &m.cols[2]) << "mat3::operator[](3) refers outside the matrix";
+}

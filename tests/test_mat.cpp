@@ -653,3 +653,14 @@ TYPED_TEST(MatPredicates, IsFiniteDetectsNaNAndInfinity) {
         }
     });
 }
+
+// ==== header bug (reported, pending a fix in include/xform/vec.hpp and mat.hpp) =================
+// approx_equal of matrices is not reflexive where an element is infinite (inf - inf = NaN).
+
+TYPED_TEST(MatPredicates, ApproxEqualIsReflexiveForInfiniteElements) {
+    using T = TypeParam;
+    xf::mat3<T> m;
+    m[1][2] = xt::inf_v<T>();
+    ASSERT_TRUE(m == m);
+    EXPECT_TRUE(xf::approx_equal(m, m)) << m;
+}

@@ -878,3 +878,25 @@ TYPED_TEST(QuatPredicates, IsFiniteMatchesGlmIsnanAndIsinf) {
     EXPECT_FALSE(xf::is_finite(qs[2]));
     EXPECT_TRUE(xf::is_finite(qs[3]));
 }
+
+// ==== header bug (reported, pending a fix in include/xform/quat.hpp) ===========================
+// axis() documents "NaN gives NaN", but a NaN in w alone is dropped: `q.w < 0` is false for NaN,
+// so axis(from_xyzw(0.6, 0.8, 0, NaN)) returns (0.6, 0.8, 0), and with v == 0 it returns unit_x.
+
+TYPED_TEST(QuatAxis, OfNaNIsNaN) {
+    using T = TypeParam;
+    for (int i = 0; i < 4; ++i) {
+        const xf::vec3<T> a = xf::axis(nan_quat_at<T>(i));
+        EXPECT_TRUE(std::isnan(a.x) && std::isnan(a.y) && std::isnan(a.z)) << "NaN at " << i << ": axis = " << a;
+    }
+    const xf::vec3<T> b = xf::axis(xf::quat<T>::from_xyzw(T(0), T(0), T(0), xt::nan_v<T>()));
+    EXPECT_TRUE(std::isnan(b.x)) << "axis((0, 0, 0, NaN)) = " << b;
+}
+
+// approx_equal of quaternions is not reflexive where a component is infinite (inf - inf = NaN).
+TYPED_TEST(QuatPredicates, ApproxEqualIsReflexiveForInfiniteComponents) {
+    using T = TypeParam;
+    const auto q = xf::quat<T>::from_xyzw(T(0), xt::inf_v<T>(), T(0), T(1));
+    ASSERT_TRUE(q == q);
+    EXPECT_TRUE(xf::approx_equal(q, q)) << q;
+}

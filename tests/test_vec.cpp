@@ -989,3 +989,17 @@ TYPED_TEST(VecPredicates, ApproxEqualIsFalseForNaN) {
     EXPECT_FALSE(xf::approx_equal(n, xf::vec4<T>(T(1)), T(1e30)));
     EXPECT_FALSE(xf::approx_equal(xf::vec4<T>(T(1)), n, T(1e30)));
 }
+
+// ==== header bug (reported, pending a fix in include/xform/vec.hpp) ============================
+// approx_equal is not reflexive where a component is infinite: a - b is inf - inf = NaN there,
+// so approx_equal(v, v) is false although v == v. Exact equality should imply approximate
+// equality for every non-NaN value.
+
+TYPED_TEST(VecPredicates, ApproxEqualIsReflexiveForInfiniteComponents) {
+    using T = TypeParam;
+    const xf::vec3<T> v(xt::inf_v<T>(), T(1), -xt::inf_v<T>());
+    ASSERT_TRUE(v == v);
+    EXPECT_TRUE(xf::approx_equal(v, v)) << v;
+    EXPECT_TRUE(xf::approx_equal(xf::vec4<T>(xt::inf_v<T>()), xf::vec4<T>(xt::inf_v<T>())));
+    EXPECT_FALSE(xf::approx_equal(v, xf::vec3<T>(-xt::inf_v<T>(), T(1), -xt::inf_v<T>()), T(1e30)));
+}

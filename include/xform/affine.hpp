@@ -96,7 +96,7 @@ template <class T>
 /// Reflection through the plane through the origin with normal `unit_normal`: I - 2 n n^T.
 template <class T>
 [[nodiscard]] XFORM_HD constexpr mat3<T> reflection(const vec3<T>& unit_normal) noexcept {
-    return scaling_along(unit_normal, T(-1));
+    return linear::scaling_along(unit_normal, T(-1));
 }
 
 } // namespace linear

@@ -42,6 +42,8 @@ struct rad {
     XFORM_HD constexpr operator U() const noexcept {  // NOLINT(google-explicit-constructor)
         return value;
     }
+    /// The opposite angle, so that `-1.5_rad` reads right.
+    [[nodiscard]] XFORM_HD constexpr rad operator-() const noexcept { return rad{-value}; }
 };
 
 /// An angle in degrees. Converts implicitly to `T` in radians and to nothing else.
@@ -56,6 +58,8 @@ struct deg {
     }
     /// The same angle as `rad<T>`.
     [[nodiscard]] XFORM_HD constexpr rad<T> to_rad() const noexcept { return rad<T>{radians(value)}; }
+    /// The opposite angle, so that `rotation_x(-90_deg)` reads right.
+    [[nodiscard]] XFORM_HD constexpr deg operator-() const noexcept { return deg{-value}; }
 };
 
 namespace detail {

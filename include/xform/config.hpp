@@ -137,6 +137,8 @@ inline assert_handler_t set_assert_handler(assert_handler_t handler) noexcept {
 #define XFORM_ASSERT(cond, msg) static_cast<void>(0)
 #define XFORM_ASSERTS_ENABLED 0
 #endif
+#elif !defined(XFORM_ASSERTS_ENABLED)
+#define XFORM_ASSERTS_ENABLED 1  // a user-defined XFORM_ASSERT may return
 #endif
 
 #include <type_traits>

@@ -14,9 +14,13 @@ XFORM_NAMESPACE_BEGIN
 
 // ---- general inverse ----------------------------------------------------------------------------
 
-/// Inverse by the adjugate: adj(m) / det(m). An exactly singular matrix divides by zero and
-/// gives infinities and NaN (IEEE); a nearly singular one gives large, inaccurate entries. Use
-/// `try_inverse` to detect both. NaN in gives NaN out.
+/// Inverse by the adjugate: adj(m) / det(m), fast and unscaled (forward error about cond * eps
+/// for condition numbers up to about 1e3; beyond that use `try_inverse`, whose Gauss-Jordan
+/// elimination stays at cond * eps). An exactly singular matrix divides by zero and gives
+/// infinities and NaN (IEEE); a nearly singular one gives large, inaccurate entries. The
+/// determinant is not rescaled: it over- or underflows when the entries' magnitude to the power
+/// n leaves T's range (beyond about 1e+-12 for a float 3x3, 1e+-9 for a float 4x4, 1e+-100 and
+/// 1e+-75 in double), where `try_inverse`, which scales, still works. NaN in gives NaN out.
 template <class T>
 [[nodiscard]] XFORM_HD constexpr mat2<T> inverse(const mat2<T>& m) noexcept {
     const T inv_det = T(1) / determinant(m);
@@ -24,7 +28,7 @@ template <class T>
 }
 
 /// Inverse by cross products: the rows of the inverse are (c1 x c2, c2 x c0, c0 x c1) / det.
-/// Singular input as for the 2x2 inverse.
+/// Accuracy, range and singular input as for the 2x2 inverse.
 template <class T>
 [[nodiscard]] XFORM_HD constexpr mat3<T> inverse(const mat3<T>& m) noexcept {
     const vec3<T> r0 = cross(m[1], m[2]);
@@ -74,61 +78,90 @@ XFORM_HD inline typename M::value_type frobenius_unscaled(const M& m) noexcept {
     return std::sqrt(s);
 }
 
-// The reciprocal condition number in the Frobenius norm, |det| / (|A|_F |adj A|_F) =
-// 1 / (|A|_F |A^-1|_F), compared with tol: true (singular to working precision) when it is at
-// most tol, or NaN.
-template <class T>
-XFORM_HD inline bool ill_conditioned(T det, T norm_a, T norm_adj, T tol) noexcept {
-    return !(std::fabs(det) > tol * norm_a * norm_adj);
-}
 } // namespace detail
 
-/// Inverse by the adjugate; singular input as for the 2x2 inverse.
+/// Inverse by the adjugate; accuracy, range and singular input as for the 2x2 inverse.
 template <class T>
 [[nodiscard]] XFORM_HD constexpr mat4<T> inverse(const mat4<T>& m) noexcept {
     const detail::adjugate4<T> a = detail::adjugate(m);
     return a.adj * (T(1) / a.det);
 }
 
-/// The inverse, or an empty optional when m is singular to working precision: when its
-/// reciprocal condition number in the Frobenius norm, |det m| / (|m|_F |adj m|_F) =
-/// 1 / (|m|_F |m^-1|_F), is at most tol_eps * eps. The test is relative: scaling m by any power
-/// of ten changes nothing (diag(1e-30, 1e-30, 1e-30) is invertible, diag(1, 1, 1e-17) is not in
-/// double). Infinite or NaN entries, and the zero matrix, give an empty optional.
-template <class T>
-[[nodiscard]] XFORM_HD inline std::optional<mat2<T>> try_inverse(const mat2<T>& m, type_identity_t<T> tol_eps = 16) noexcept {
+namespace detail {
+// Gauss-Jordan elimination with partial pivoting: x = n^-1, false when a pivot is 0 or NaN.
+template <class M>
+XFORM_HD inline bool gauss_jordan(M a, M& x) noexcept {
+    using T = typename M::value_type;
+    x = M();
+    for (int k = 0; k < M::size; ++k) {
+        int p = k;
+        for (int r = k + 1; r < M::size; ++r)
+            if (std::fabs(a[k][r]) > std::fabs(a[k][p])) p = r;
+        const T piv = a[k][p];
+        if (!(std::fabs(piv) > T(0))) return false;
+        for (int c = 0; c < M::size; ++c) {  // swap rows k and p, then scale row k by 1 / piv
+            const T ta = a[c][p], tx = x[c][p];
+            a[c][p] = a[c][k];
+            x[c][p] = x[c][k];
+            a[c][k] = ta / piv;
+            x[c][k] = tx / piv;
+        }
+        for (int r = 0; r < M::size; ++r) {
+            if (r == k) continue;
+            const T f = a[k][r];
+            for (int c = 0; c < M::size; ++c) {
+                a[c][r] -= f * a[c][k];
+                x[c][r] -= f * x[c][k];
+            }
+        }
+    }
+    return true;
+}
+template <class M>
+XFORM_HD inline std::optional<M> try_inverse_gj(const M& m, typename M::value_type tol_eps) noexcept {
+    using T = typename M::value_type;
     const T s = max_abs(m);
     if (!(s > T(0)) || !is_finite(m)) return std::nullopt;
-    const mat2<T> n = m * (T(1) / s);  // entries in [-1, 1]: no overflow below
-    const mat2<T> adj{{n[1].y, -n[0].y}, {-n[1].x, n[0].x}};
-    const T det = determinant(n);
-    if (detail::ill_conditioned(det, detail::frobenius_unscaled(n), detail::frobenius_unscaled(adj),
-                                tol_eps * std::numeric_limits<T>::epsilon()))
+    M n = m;
+    for (int c = 0; c < M::size; ++c) n[c] = m[c] / s;  // entries in [-1, 1]; no 1 / s overflow
+    M x(uninit);
+    if (!gauss_jordan(n, x)) return std::nullopt;
+    // |x|_F may overflow to inf for a nearly singular n: then the test fails, as it should.
+    if (!(T(1) > tol_eps * std::numeric_limits<T>::epsilon() * frobenius_unscaled(n) * frobenius_unscaled(x)))
         return std::nullopt;
-    return adj * (T(1) / (det * s));
+    for (int c = 0; c < M::size; ++c) x[c] = x[c] / s;
+    if (!is_finite(x)) return std::nullopt;
+    return x;
+}
+} // namespace detail
+
+/// The inverse, or an empty optional when m is singular to working precision: when its
+/// reciprocal condition number in the Frobenius norm, 1 / (|m|_F |m^-1|_F), is at most
+/// tol_eps * eps, with m^-1 computed by Gauss-Jordan elimination with partial pivoting on m
+/// scaled to entries in [-1, 1] (forward error about cond * eps; the adjugate is not reliable
+/// here: for rank-deficient input its determinant and minors are both rounding noise). The test
+/// is relative: scaling m by any power of ten changes nothing (diag(1e-30, 1e-30, 1e-30) is
+/// invertible, diag(1, 1, 1e-17) is not in double). For a 4x4 affine m (last row exactly
+/// (0, 0, 0, 1)) the test applies to the linear part, so a translation never makes m singular.
+/// Infinite or NaN entries, the zero matrix, and an inverse that overflows give an empty optional.
+template <class T>
+[[nodiscard]] XFORM_HD inline std::optional<mat2<T>> try_inverse(const mat2<T>& m, type_identity_t<T> tol_eps = 16) noexcept {
+    return detail::try_inverse_gj(m, tol_eps);
 }
 template <class T>
 [[nodiscard]] XFORM_HD inline std::optional<mat3<T>> try_inverse(const mat3<T>& m, type_identity_t<T> tol_eps = 16) noexcept {
-    const T s = max_abs(m);
-    if (!(s > T(0)) || !is_finite(m)) return std::nullopt;
-    const mat3<T> n = m * (T(1) / s);
-    const mat3<T> adj = transpose(mat3<T>(cross(n[1], n[2]), cross(n[2], n[0]), cross(n[0], n[1])));
-    const T det = dot(n[0], cross(n[1], n[2]));
-    if (detail::ill_conditioned(det, detail::frobenius_unscaled(n), detail::frobenius_unscaled(adj),
-                                tol_eps * std::numeric_limits<T>::epsilon()))
-        return std::nullopt;
-    return adj * (T(1) / (det * s));
+    return detail::try_inverse_gj(m, tol_eps);
 }
 template <class T>
 [[nodiscard]] XFORM_HD inline std::optional<mat4<T>> try_inverse(const mat4<T>& m, type_identity_t<T> tol_eps = 16) noexcept {
-    const T s = max_abs(m);
-    if (!(s > T(0)) || !is_finite(m)) return std::nullopt;
-    const mat4<T> n = m * (T(1) / s);
-    const detail::adjugate4<T> a = detail::adjugate(n);
-    if (detail::ill_conditioned(a.det, detail::frobenius_unscaled(n), detail::frobenius_unscaled(a.adj),
-                                tol_eps * std::numeric_limits<T>::epsilon()))
-        return std::nullopt;
-    return a.adj * (T(1) / (a.det * s));
+    if (m[0].w == T(0) && m[1].w == T(0) && m[2].w == T(0) && m[3].w == T(1)) {  // affine
+        const std::optional<mat3<T>> li = detail::try_inverse_gj(linear_part(m), tol_eps);
+        if (!li) return std::nullopt;
+        const vec3<T> t = -(*li * m[3].xyz());
+        if (!is_finite(t)) return std::nullopt;
+        return mat4<T>{vec4<T>((*li)[0], 0), vec4<T>((*li)[1], 0), vec4<T>((*li)[2], 0), vec4<T>(t, 1)};
+    }
+    return detail::try_inverse_gj(m, tol_eps);
 }
 
 // ---- structured inverses ------------------------------------------------------------------------

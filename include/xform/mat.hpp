@@ -39,11 +39,11 @@ struct mat2 {
     /// Column c in [0, 2); out of range is a precondition failure (asserted in debug).
     [[nodiscard]] XFORM_HD constexpr col_type& operator[](int c) noexcept {
         XFORM_ASSERT(c >= 0 && c < 2, "mat2 column out of range");
-        return cols[c];
+        return cols[(XFORM_ASSERTS_ENABLED && (c < 0 || c >= 2)) ? 0 : c];  // a returning handler stays in bounds
     }
     [[nodiscard]] XFORM_HD constexpr const col_type& operator[](int c) const noexcept {
         XFORM_ASSERT(c >= 0 && c < 2, "mat2 column out of range");
-        return cols[c];
+        return cols[(XFORM_ASSERTS_ENABLED && (c < 0 || c >= 2)) ? 0 : c];  // a returning handler stays in bounds
     }
     /// Element in row r, column c.
     [[nodiscard]] XFORM_HD constexpr T at(int r, int c) const noexcept { return (*this)[c][r]; }
@@ -80,11 +80,11 @@ struct mat3 {
 
     [[nodiscard]] XFORM_HD constexpr col_type& operator[](int c) noexcept {
         XFORM_ASSERT(c >= 0 && c < 3, "mat3 column out of range");
-        return cols[c];
+        return cols[(XFORM_ASSERTS_ENABLED && (c < 0 || c >= 3)) ? 0 : c];  // a returning handler stays in bounds
     }
     [[nodiscard]] XFORM_HD constexpr const col_type& operator[](int c) const noexcept {
         XFORM_ASSERT(c >= 0 && c < 3, "mat3 column out of range");
-        return cols[c];
+        return cols[(XFORM_ASSERTS_ENABLED && (c < 0 || c >= 3)) ? 0 : c];  // a returning handler stays in bounds
     }
     [[nodiscard]] XFORM_HD constexpr T at(int r, int c) const noexcept { return (*this)[c][r]; }
     [[nodiscard]] XFORM_HD constexpr col_type row(int r) const noexcept { return {cols[0][r], cols[1][r], cols[2][r]}; }
@@ -129,11 +129,11 @@ struct mat4 {
 
     [[nodiscard]] XFORM_HD constexpr col_type& operator[](int c) noexcept {
         XFORM_ASSERT(c >= 0 && c < 4, "mat4 column out of range");
-        return cols[c];
+        return cols[(XFORM_ASSERTS_ENABLED && (c < 0 || c >= 4)) ? 0 : c];  // a returning handler stays in bounds
     }
     [[nodiscard]] XFORM_HD constexpr const col_type& operator[](int c) const noexcept {
         XFORM_ASSERT(c >= 0 && c < 4, "mat4 column out of range");
-        return cols[c];
+        return cols[(XFORM_ASSERTS_ENABLED && (c < 0 || c >= 4)) ? 0 : c];  // a returning handler stays in bounds
     }
     [[nodiscard]] XFORM_HD constexpr T at(int r, int c) const noexcept { return (*this)[c][r]; }
     [[nodiscard]] XFORM_HD constexpr col_type row(int r) const noexcept { return {cols[0][r], cols[1][r], cols[2][r], cols[3][r]}; }
@@ -307,18 +307,30 @@ template <class T>
 /// max |a_ij - b_ij| <= tol_eps * eps * max(1, max |a_ij|, max |b_ij|). NaN gives false.
 template <class T>
 [[nodiscard]] XFORM_HD constexpr bool approx_equal(const mat2<T>& a, const mat2<T>& b, type_identity_t<T> tol_eps = 4) noexcept {
-    const T scale = detail::max_nan(T(1), detail::max_nan(max_abs(a), max_abs(b)));
-    return max_abs(a - b) <= tol_eps * std::numeric_limits<T>::epsilon() * scale;
+    T d = T(0), m = T(0);
+    for (int c = 0; c < 2; ++c) {
+        d = detail::max_nan(d, detail::max_abs_diff(a[c], b[c]));
+        m = detail::max_nan(m, detail::max_nan(detail::max_finite_abs(a[c]), detail::max_finite_abs(b[c])));
+    }
+    return d <= tol_eps * std::numeric_limits<T>::epsilon() * detail::max_nan(T(1), m);
 }
 template <class T>
 [[nodiscard]] XFORM_HD constexpr bool approx_equal(const mat3<T>& a, const mat3<T>& b, type_identity_t<T> tol_eps = 4) noexcept {
-    const T scale = detail::max_nan(T(1), detail::max_nan(max_abs(a), max_abs(b)));
-    return max_abs(a - b) <= tol_eps * std::numeric_limits<T>::epsilon() * scale;
+    T d = T(0), m = T(0);
+    for (int c = 0; c < 3; ++c) {
+        d = detail::max_nan(d, detail::max_abs_diff(a[c], b[c]));
+        m = detail::max_nan(m, detail::max_nan(detail::max_finite_abs(a[c]), detail::max_finite_abs(b[c])));
+    }
+    return d <= tol_eps * std::numeric_limits<T>::epsilon() * detail::max_nan(T(1), m);
 }
 template <class T>
 [[nodiscard]] XFORM_HD constexpr bool approx_equal(const mat4<T>& a, const mat4<T>& b, type_identity_t<T> tol_eps = 4) noexcept {
-    const T scale = detail::max_nan(T(1), detail::max_nan(max_abs(a), max_abs(b)));
-    return max_abs(a - b) <= tol_eps * std::numeric_limits<T>::epsilon() * scale;
+    T d = T(0), m = T(0);
+    for (int c = 0; c < 4; ++c) {
+        d = detail::max_nan(d, detail::max_abs_diff(a[c], b[c]));
+        m = detail::max_nan(m, detail::max_nan(detail::max_finite_abs(a[c]), detail::max_finite_abs(b[c])));
+    }
+    return d <= tol_eps * std::numeric_limits<T>::epsilon() * detail::max_nan(T(1), m);
 }
 
 /// True when every element is finite.

@@ -44,14 +44,18 @@ template <class T>
     m[0].x = f / aspect;
     m[1].y = f;
     m[2].w = T(-1);
+    // Reversed depth is the standard depth row with near and far swapped, computed directly (not
+    // as w - z, which cancels to a relative error of eps * far / near in m[2].z).
+    const T n = order == depth_order::reversed ? z_far : z_near;
+    const T fr = order == depth_order::reversed ? z_near : z_far;
     if (range == depth_range::negative_one_to_one) {
-        m[2].z = -(z_far + z_near) / (z_far - z_near);
-        m[3].z = -(T(2) * z_far * z_near) / (z_far - z_near);
+        m[2].z = -(fr + n) / (fr - n);
+        m[3].z = -(T(2) * fr * n) / (fr - n);
     } else {
-        m[2].z = z_far / (z_near - z_far);
-        m[3].z = -(z_far * z_near) / (z_far - z_near);
+        m[2].z = fr / (n - fr);
+        m[3].z = -(fr * n) / (fr - n);
     }
-    return order == depth_order::reversed ? detail::reverse_depth(m, range) : m;
+    return m;
 }
 
 /// Perspective projection with the far plane at infinity: the limit of `perspective` as z_far
@@ -89,14 +93,16 @@ template <class T>
     m[2].x = (right + left) / (right - left);
     m[2].y = (top + bottom) / (top - bottom);
     m[2].w = T(-1);
+    const T n = order == depth_order::reversed ? z_far : z_near;  // as in perspective
+    const T fr = order == depth_order::reversed ? z_near : z_far;
     if (range == depth_range::negative_one_to_one) {
-        m[2].z = -(z_far + z_near) / (z_far - z_near);
-        m[3].z = -(T(2) * z_far * z_near) / (z_far - z_near);
+        m[2].z = -(fr + n) / (fr - n);
+        m[3].z = -(T(2) * fr * n) / (fr - n);
     } else {
-        m[2].z = z_far / (z_near - z_far);
-        m[3].z = -(z_far * z_near) / (z_far - z_near);
+        m[2].z = fr / (n - fr);
+        m[3].z = -(fr * n) / (fr - n);
     }
-    return order == depth_order::reversed ? detail::reverse_depth(m, range) : m;
+    return m;
 }
 
 /// Orthographic projection of the box [left, right] x [bottom, top] x [-z_far, -z_near] (view

@@ -177,6 +177,7 @@ template <class T>
 /// NaN gives NaN.
 template <class T>
 [[nodiscard]] XFORM_HD inline vec3<T> axis(const quat<T>& q) noexcept {
+    if (q.w != q.w) return vec3<T>(q.w);  // NaN w: NaN axis (the sign to fold is unknown)
     const vec3<T> v = q.w < T(0) ? -q.vec() : q.vec();
     const T n = length(v);
     if (n == T(0)) return vec3<T>::unit_x();

@@ -372,14 +372,37 @@ template <class T>
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
 }
 
+namespace detail {
+// max_i |a_i - b_i| with equal components (infinities included) contributing 0; NaN if any is NaN.
+template <class V>
+XFORM_HD constexpr typename V::value_type max_abs_diff(const V& a, const V& b) noexcept {
+    using T = typename V::value_type;
+    T d = T(0);
+    for (int i = 0; i < V::size; ++i) d = max_nan(d, a[i] == b[i] ? T(0) : abs(a[i] - b[i]));
+    return d;
+}
+// max_i |v_i| over the finite components (0 if none).
+template <class V>
+XFORM_HD constexpr typename V::value_type max_finite_abs(const V& v) noexcept {
+    using T = typename V::value_type;
+    T m = T(0);
+    for (int i = 0; i < V::size; ++i) {
+        const T x = abs(v[i]);
+        if (x <= std::numeric_limits<T>::max() && x > m) m = x;
+    }
+    return m;
+}
+} // namespace detail
+
 /// Approximate equality with a tolerance in units of epsilon:
-/// max_i |a_i - b_i| <= tol_eps * eps * max(1, max_i |a_i|, max_i |b_i|)
-/// (absolute near zero, relative for large values). NaN anywhere gives false.
+/// max_i |a_i - b_i| <= tol_eps * eps * max(1, max_i |a_i|, max_i |b_i|) over the finite
+/// components (absolute near zero, relative for large values); equal components, infinities
+/// included, differ by 0. NaN anywhere gives false.
 template <class V, std::enable_if_t<is_vec_v<V>, int> = 0>
 [[nodiscard]] XFORM_HD XFORM_INLINE constexpr bool approx_equal(const V& a, const V& b, typename V::value_type tol_eps = 4) noexcept {
     using T = typename V::value_type;
-    const T scale = detail::max_nan(T(1), detail::max_nan(max_abs(a), max_abs(b)));
-    return max_abs(a - b) <= tol_eps * std::numeric_limits<T>::epsilon() * scale;
+    const T scale = detail::max_nan(T(1), detail::max_nan(detail::max_finite_abs(a), detail::max_finite_abs(b)));
+    return detail::max_abs_diff(a, b) <= tol_eps * std::numeric_limits<T>::epsilon() * scale;
 }
 
 XFORM_NAMESPACE_END
