@@ -427,4 +427,12 @@ TYPED_TEST(Projection, NanInGivesNanOut) {
     EXPECT_EQ(xt::count_nan(xform::perspective(T(1), q, T(1), T(10))), 1);
 }
 
+TEST(ProjectionAngles, PerspectiveTakesDegreeLiteralsOfItsOwnType) {
+    using namespace xform::literals;
+    // one overload: the field of view is a plain T in radians, and 60_deg / 60_degf convert
+    EXPECT_EQ(xform::perspective(60_deg, 1.5, 0.1, 100.0), xform::perspective(xform::radians(60.0), 1.5, 0.1, 100.0));
+    EXPECT_EQ(xform::perspective(60_degf, 1.5f, 0.1f, 100.0f), xform::perspective(xform::radians(60.0f), 1.5f, 0.1f, 100.0f));
+    EXPECT_EQ(xform::perspective_infinite(90_deg, 1.0, 0.5), xform::perspective_infinite(xform::half_pi_v<double>, 1.0, 0.5));
+}
+
 } // namespace

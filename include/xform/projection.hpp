@@ -10,6 +10,7 @@
 
 #include <cmath>
 
+#include "angle.hpp"
 #include "mat.hpp"
 
 XFORM_NAMESPACE_BEGIN
@@ -29,16 +30,17 @@ XFORM_HD constexpr mat4<T> reverse_depth(mat4<T> m, depth_range range) noexcept 
 }
 } // namespace detail
 
-/// Perspective projection from a vertical field of view `fovy` (radians), `aspect` = width /
+/// Perspective projection from a vertical field of view `fovy_angle` (radians, or `60_deg`), `aspect` = width /
 /// height and the distances `z_near` < `z_far` (both positive). Maps -z_near and -z_far (view
 /// space) to the ends of `range`, in `order`. Degenerate input (fovy 0 or pi, aspect 0,
 /// z_near == z_far) divides by zero and gives infinities or NaN.
 /// Equals GLM's perspectiveRH_NO / perspectiveRH_ZO for the standard order.
-template <class T>
-[[nodiscard]] XFORM_HD inline mat4<T> perspective(T fovy, type_identity_t<T> aspect, type_identity_t<T> z_near,
+template <class A, class T = angle_scalar_t<A>>
+[[nodiscard]] XFORM_HD inline mat4<T> perspective(A fovy_angle, type_identity_t<T> aspect, type_identity_t<T> z_near,
                                                   type_identity_t<T> z_far,
                                                   depth_range range = depth_range::negative_one_to_one,
                                                   depth_order order = depth_order::standard) noexcept {
+    const T fovy = static_cast<T>(fovy_angle);
     const T f = T(1) / std::tan(fovy * T(0.5));
     mat4<T> m = mat4<T>::zero();
     m[0].x = f / aspect;
@@ -61,10 +63,11 @@ template <class T>
 /// Perspective projection with the far plane at infinity: the limit of `perspective` as z_far
 /// grows without bound. With depth_order::reversed and zero_to_one this is the reversed-Z
 /// infinite projection (near -> 1, infinity -> 0).
-template <class T>
-[[nodiscard]] XFORM_HD inline mat4<T> perspective_infinite(T fovy, type_identity_t<T> aspect, type_identity_t<T> z_near,
+template <class A, class T = angle_scalar_t<A>>
+[[nodiscard]] XFORM_HD inline mat4<T> perspective_infinite(A fovy_angle, type_identity_t<T> aspect, type_identity_t<T> z_near,
                                                            depth_range range = depth_range::negative_one_to_one,
                                                            depth_order order = depth_order::standard) noexcept {
+    const T fovy = static_cast<T>(fovy_angle);
     const T f = T(1) / std::tan(fovy * T(0.5));
     mat4<T> m = mat4<T>::zero();
     m[0].x = f / aspect;

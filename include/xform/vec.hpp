@@ -405,6 +405,13 @@ template <class V, std::enable_if_t<is_vec_v<V>, int> = 0>
     return detail::max_abs_diff(a, b) <= tol_eps * std::numeric_limits<T>::epsilon() * scale;
 }
 
+/// Scalar approximate equality, the same rule: |a - b| <= tol_eps * eps * max(1, |a|, |b|)
+/// over finite values; a == b (infinities included) is always equal; NaN gives false.
+template <class T, std::enable_if_t<is_scalar_v<T>, int> = 0>
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr bool approx_equal(T a, type_identity_t<T> b, type_identity_t<T> tol_eps = 4) noexcept {
+    return approx_equal(vec2<T>(a, T(0)), vec2<T>(b, T(0)), tol_eps);
+}
+
 XFORM_NAMESPACE_END
 
 #endif // XFORM_VEC_HPP

@@ -1,0 +1,86 @@
+// The README's API tour, compiled and run by ctest (example.tour): every snippet in the
+// README's "API tour" section is here, and each checks what the README says it does.
+#include <cstdio>
+#include <cstdlib>
+
+#include <xform/xform.hpp>
+
+namespace {
+int failures = 0;
+void check(bool ok, const char* what) {
+    std::printf("%-64s %s\n", what, ok ? "ok" : "FAILED");
+    if (!ok) ++failures;
+}
+}  // namespace
+
+int main() {
+    using namespace xform;
+    using namespace xform::literals;
+
+    // --- Vectors, matrices, quaternions, angles -------------------------------------------
+    const vec3d v(1, 2, 3);
+    const mat3d m = mat3d::from_rows({1, 2, 0}, {0, 1, 0}, {0, 0, 1});  // m[c] is column c
+    const quatd q = quatd::from_wxyz(1, 0, 0, 0);                     // never a positional ctor
+    check(m * vec3d::unit_y() == m[1], "columns are the images of the axes");
+    check(q == quatd::identity() && dot(v, v) == 14, "named constructors, dot");
+    check(normalize(vec3d(1e-200, 0, 0)) == vec3d(1, 0, 0), "normalize is right for tiny vectors");
+    const double a = 90_deg;  // radians
+    check(a == pi_v<double> / 2, "90_deg is pi/2 radians");
+
+    // --- Rotations ---------------------------------------------------------------------------
+    const quatd r = quat_from_axis_angle(vec3d::unit_z(), 90_deg);
+    check(approx_equal(rotate(r, vec3d::unit_x()), vec3d::unit_y()), "rotations are active: z-90 maps x to y");
+    const mat3d rm = to_mat3(r);
+    check(same_rotation(to_quat(rm), r), "to_mat3 / to_quat (Shepperd) round trip");
+    const vec3d rv = rotation_vector(rm);  // log map, exact at 0 and pi
+    check(approx_equal(rv, vec3d(0, 0, pi_v<double> / 2)), "rotation_vector is axis * angle");
+    check(approx_equal(mat3_from_rotation_vector(rv), rm), "exp map back to the matrix");
+    check(angle(r) == pi_v<double> / 2 && axis(r) == vec3d::unit_z(), "angle and axis of a quaternion");
+    const quatd tiny = quat_from_rotation_vector(vec3d(1e-300, 0, 0));
+    check(tiny.x == 5e-301, "a tiny rotation vector is kept, not rounded to identity");
+
+    // --- Transforms ----------------------------------------------------------------------------
+    const mat4d model = translation(vec3d(1, 0, 0)) * rotation_z(90_deg) * scaling(vec3d(2));
+    check(approx_equal(transform_point(model, vec3d(1, 0, 0)), vec3d(1, 2, 0)), "a * b applies b first");
+    check(approx_equal(transform_vector(model, vec3d(1, 0, 0)), vec3d(0, 2, 0)), "vectors ignore translation");
+    const std::optional<mat4d> inv = try_inverse(model);
+    check(inv && approx_equal(*inv * model, mat4d::identity()), "try_inverse");
+    check(!try_inverse(scaling(vec3d(1, 1, 0))), "try_inverse refuses a singular matrix");
+    check(approx_equal(rigid_inverse(translation(vec3d(1, 2, 3)) * rotation_x(0.3)),
+                       inverse(translation(vec3d(1, 2, 3)) * rotation_x(0.3))),
+          "rigid inverse");
+    const mat4d proj = perspective(60_deg, 16.0 / 9.0, 0.1, 100.0, depth_range::zero_to_one, depth_order::reversed);
+    check(approx_equal(project_point(proj, vec3d(0, 0, -0.1)).z, 1.0), "reversed-Z: near maps to 1");
+    const mat4d view = look_at(vec3d(0, 0, 5), vec3d(0, 0, 0), vec3d(0, 1, 0));
+    check(approx_equal(transform_point(view, vec3d(0, 0, 0)), vec3d(0, 0, -5)), "look_at: the camera looks down -z");
+    const mat4d straight_down = look_at(vec3d(0, 5, 0), vec3d(0, 0, 0), vec3d(0, 1, 0));
+    check(is_finite(straight_down), "look_at with up parallel to the view direction is defined");
+    const decomposition<double> parts = decompose(model);
+    check(parts.ok() && approx_equal(parts.scale, vec3d(2)), "decompose into T R H S");
+    check(approx_equal(recompose(parts), model), "recompose");
+    const mat3d noisy = to_mat3(r) * 1.1 + mat3d::diagonal({1e-3, 0, 0});
+    check(is_rotation(nearest_rotation(noisy)), "nearest rotation (polar factor)");
+    const aabbd box = transform_box(model, aabbd::from_corners(vec3d(-1), vec3d(1)));  // Arvo
+    check(contains(box, vec3d(1, 0, 0)) && approx_equal(box.hi, vec3d(3, 2, 2)), "tight box of a transformed box");
+
+    // --- Euler angles ---------------------------------------------------------------------------
+    const euler_angles<double> e{0.1, 0.2, 0.3};  // sequence order: (x, y, z)
+    const mat3d ex = euler_to_mat3(euler_order::intrinsic_xyz, e);
+    check(approx_equal(ex, linear::rotation_x(0.1) * linear::rotation_y(0.2) * linear::rotation_z(0.3)),
+          "intrinsic_xyz is Rx(a) Ry(b) Rz(c)");
+    const euler_result<double> back = euler_from_mat3(euler_order::intrinsic_xyz, ex);
+    check(!back.gimbal_lock && std::abs(back.angles.second - 0.2) < 1e-15, "extraction, lock reported");
+    const euler_result<double> locked = euler_from_quat(euler_order::extrinsic_zyx, euler_to_quat(euler_order::extrinsic_zyx, euler_angles<double>{0.5, 90_deg, 0.25}));
+    check(locked.gimbal_lock && locked.angles.first == 0, "at gimbal lock: flagged, first angle 0");
+
+    // --- Rigid and TRS transforms, interpolation ---------------------------------------------------
+    const rigid<double> pose{r, vec3d(0, 0, 1)};
+    check(approx_equal(transform_point(inverse(pose) * pose, v), v), "rigid transforms compose and invert");
+    const trs<double> node{vec3d(1, 2, 3), r, vec3d(2)};
+    check(approx_equal(to_mat4(node), translation(vec3d(1, 2, 3)) * to_mat4(r) * scaling(vec3d(2))), "trs is T R S");
+    const quatd half = slerp(quatd::identity(), r, 0.5);
+    check(approx_equal(angle(half), pi_v<double> / 4), "slerp halfway");
+
+    std::printf("%s\n", failures ? "tour: FAILED" : "tour: all claims hold");
+    return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+}
