@@ -28,6 +28,21 @@ XFORM_HD constexpr mat4<T> reverse_depth(mat4<T> m, depth_range range) noexcept 
     for (int c = 0; c < 4; ++c) m[c].z = range == depth_range::negative_one_to_one ? -m[c].z : m[c].w - m[c].z;
     return m;
 }
+// The clip-space z row of a perspective projection (m[2].z, m[3].z). Reversed depth is the
+// standard row with near and far swapped, computed directly (not as w - z, which cancels to a
+// relative error of eps * far / near in m[2].z).
+template <class T>
+XFORM_HD constexpr void set_perspective_depth(mat4<T>& m, T z_near, T z_far, depth_range range, depth_order order) noexcept {
+    const T n = order == depth_order::reversed ? z_far : z_near;
+    const T f = order == depth_order::reversed ? z_near : z_far;
+    if (range == depth_range::negative_one_to_one) {
+        m[2].z = -(f + n) / (f - n);
+        m[3].z = -(T(2) * f * n) / (f - n);
+    } else {
+        m[2].z = f / (n - f);
+        m[3].z = -(f * n) / (f - n);
+    }
+}
 } // namespace detail
 
 /// Perspective projection from a vertical field of view `fovy_angle` (radians, or `60_deg`), `aspect` = width /
@@ -46,17 +61,7 @@ template <class A, class T = angle_scalar_t<A>>
     m[0].x = f / aspect;
     m[1].y = f;
     m[2].w = T(-1);
-    // Reversed depth is the standard depth row with near and far swapped, computed directly (not
-    // as w - z, which cancels to a relative error of eps * far / near in m[2].z).
-    const T n = order == depth_order::reversed ? z_far : z_near;
-    const T fr = order == depth_order::reversed ? z_near : z_far;
-    if (range == depth_range::negative_one_to_one) {
-        m[2].z = -(fr + n) / (fr - n);
-        m[3].z = -(T(2) * fr * n) / (fr - n);
-    } else {
-        m[2].z = fr / (n - fr);
-        m[3].z = -(fr * n) / (fr - n);
-    }
+    detail::set_perspective_depth(m, z_near, z_far, range, order);
     return m;
 }
 
@@ -96,15 +101,7 @@ template <class T>
     m[2].x = (right + left) / (right - left);
     m[2].y = (top + bottom) / (top - bottom);
     m[2].w = T(-1);
-    const T n = order == depth_order::reversed ? z_far : z_near;  // as in perspective
-    const T fr = order == depth_order::reversed ? z_near : z_far;
-    if (range == depth_range::negative_one_to_one) {
-        m[2].z = -(fr + n) / (fr - n);
-        m[3].z = -(T(2) * fr * n) / (fr - n);
-    } else {
-        m[2].z = fr / (n - fr);
-        m[3].z = -(fr * n) / (fr - n);
-    }
+    detail::set_perspective_depth(m, z_near, z_far, range, order);
     return m;
 }
 
