@@ -21,7 +21,7 @@
 // entries divided by the scale of their column (H = U S^-1).
 //
 // Policies (each tested, tests/test_decompose.cpp; the GLM differences are in
-// docs/glm-rows-transforms.md):
+// docs/glm.md (its decompose.hpp section)):
 //  - Negative determinant: a reflection cannot be a rotation, so one scale takes the sign.
 //    `reflection_policy` says which; the default is the z scale (the last axis of the
 //    Gram-Schmidt order, so x and y keep their directions). GLM negates all three scales
