@@ -25,8 +25,6 @@
 // by y, matrix_transform_2d's shearX shears y by x (as does shearX3D, in y and z).
 #include <array>
 #include <cstdio>
-#include <limits>
-#include <string>
 #include <type_traits>
 #include <utility>
 
@@ -36,67 +34,18 @@
 #include <glm/gtx/matrix_transform_2d.hpp>
 #include <glm/gtx/transform2.hpp>
 
-#include "ref4.hpp"
+#include "affine_support.hpp"
 #include "xform_test.hpp"
 
 namespace {
 
 using xt::ld;
-
-// Names the typed instantiations float and double (and gives TYPED_TEST_SUITE the third
-// argument that clang's C++17 -Wpedantic asks for).
-struct scalar_names {
-    template <class T>
-    static std::string GetName(int) {
-        return std::is_same_v<T, float> ? "float" : "double";
-    }
-};
+using xt::expect_rows, xt::nan_v, xt::random_affine, xt::random_mat4, xt::random_unit_vec3, xt::random_vec3,
+    xt::type_name;
 
 template <class T>
 class Affine : public ::testing::Test {};
-TYPED_TEST_SUITE(Affine, xt::Scalars, scalar_names);
-
-template <class T>
-T nan_v() {
-    return std::numeric_limits<T>::quiet_NaN();
-}
-template <class T>
-const char* tname() {
-    return sizeof(T) == 4 ? "float" : "double";
-}
-
-// Every entry of m equals rows[r][c] exactly (the lecture's matrices, in math order).
-template <class M, std::size_t N>
-void expect_rows(const M& m, const std::array<std::array<typename M::value_type, N>, N>& rows) {
-    static_assert(M::size == static_cast<int>(N), "size");
-    for (int r = 0; r < M::size; ++r)
-        for (int c = 0; c < M::size; ++c)
-            EXPECT_EQ(m.at(r, c), rows[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)]) << "row " << r << ", column " << c << "\n" << m;
-}
-
-template <class T>
-xform::vec3<T> random_vec3(xt::rng& r, ld lo, ld hi) {
-    return {static_cast<T>(r.uniform(lo, hi)), static_cast<T>(r.uniform(lo, hi)), static_cast<T>(r.uniform(lo, hi))};
-}
-template <class T>
-xform::vec3<T> random_unit(xt::rng& r) {
-    return xt::from_ld<T>(r.unit_vector());
-}
-// A random 4x4 with every entry in [-2, 2] (a general, non-affine matrix).
-template <class T>
-xform::mat4<T> random_mat4(xt::rng& r) {
-    return xt::from_lmatn<T, 4>(xt::random_lmatn<4>(r) * 2);
-}
-// translation * rotation * non-uniform scale * shear, rounded to T.
-template <class T>
-xform::mat4<T> random_affine(xt::rng& r) {
-    xform::shear_factors<T> h;
-    h.xy = static_cast<T>(r.uniform(-0.8L, 0.8L));
-    h.zx = static_cast<T>(r.uniform(-0.8L, 0.8L));
-    h.yz = static_cast<T>(r.uniform(-0.8L, 0.8L));
-    return xform::translation(random_vec3<T>(r, -10, 10)) * xform::to_mat4(xt::from_ld<T>(r.unit_quat())) *
-           xform::scaling(random_vec3<T>(r, 0.1L, 10)) * xform::shearing(h);
-}
+TYPED_TEST_SUITE(Affine, xt::Scalars, xt::ScalarNames);
 
 // ---- the lecture's matrices, entry by entry -------------------------------------------------------
 
@@ -244,7 +193,7 @@ TYPED_TEST(Affine, RotationAboutAnAxisMatchesLongDoubleRodrigues) {
     xt::rng r(41);
     ld worst = 0;
     for (int i = 0; i < 1000; ++i) {
-        const xform::vec3<T> axis = random_unit<T>(r);
+        const xform::vec3<T> axis = random_unit_vec3<T>(r);
         const T a = static_cast<T>(r.uniform(-7, 7));
         const xt::lmat3 ref = xt::rodrigues(xt::normalize(xt::to_ld(axis)), static_cast<ld>(a));
         const ld e = xt::max_abs_diff(ref, xform::linear::rotation(axis, a));
@@ -252,7 +201,7 @@ TYPED_TEST(Affine, RotationAboutAnAxisMatchesLongDoubleRodrigues) {
         XT_EXPECT_EPS(T, e, 8);
         EXPECT_TRUE(xform::approx_equal(xform::linear_part(xform::rotation(axis, a)), xform::linear::rotation(axis, a), 1));
     }
-    std::printf("[measured] rotation(axis, angle)<%s>: worst entry error %.2Lf eps\n", tname<T>(), worst);
+    std::printf("[measured] rotation(axis, angle)<%s>: worst entry error %.2Lf eps\n", type_name<T>(), worst);
     const T a = T(0.7);
     EXPECT_TRUE(xform::approx_equal(xform::rotation(xform::vec3<T>(1, 0, 0), a), xform::rotation_x(a), 2));
     EXPECT_TRUE(xform::approx_equal(xform::rotation(xform::vec3<T>(0, 1, 0), a), xform::rotation_y(a), 2));
@@ -349,7 +298,7 @@ TYPED_TEST(Affine, TranslateScaleRotateAgreeWithGlmOnRandomMatrices) {
         // Same sums in the same order: equal up to FMA contraction.
         EXPECT_TRUE(xform::approx_equal(xform::translate(m, v), xform::from_glm(glm::translate(g, xform::to_glm(v))), 2));
         EXPECT_EQ(xform::scale(m, v), xform::from_glm(glm::scale(g, xform::to_glm(v))));
-        const xform::vec3<T> axis = random_unit<T>(r);
+        const xform::vec3<T> axis = random_unit_vec3<T>(r);
         const T a = static_cast<T>(r.uniform(-3.2L, 3.2L));
         EXPECT_TRUE(xform::approx_equal(xform::rotate(m, a, axis), xform::from_glm(glm::rotate(g, a, xform::to_glm(axis))), 16))
             << "angle " << a;
@@ -365,13 +314,13 @@ TYPED_TEST(Affine, RotationAndGlmRotateAgreeWithLongDouble) {
     ld worst_x = 0, worst_g = 0;
     const glm::mat<4, 4, T, glm::defaultp> id(1);
     for (int i = 0; i < 1000; ++i) {
-        const xform::vec3<T> axis = random_unit<T>(r);
+        const xform::vec3<T> axis = random_unit_vec3<T>(r);
         const T a = static_cast<T>(r.uniform(-3.2L, 3.2L));
         const xt::lmat4 ref = xt::affine_lmat4(xt::rodrigues(xt::normalize(xt::to_ld(axis)), static_cast<ld>(a)));
         worst_x = std::fmax(worst_x, xt::max_abs_diff(ref, xform::rotation(axis, a)) / xt::eps<T>());
         worst_g = std::fmax(worst_g, xt::max_abs_diff(ref, xform::from_glm(glm::rotate(id, a, xform::to_glm(axis)))) / xt::eps<T>());
     }
-    std::printf("[measured] rotation vs glm::rotate<%s>: worst entry error xform %.2Lf eps, GLM %.2Lf eps\n", tname<T>(), worst_x, worst_g);
+    std::printf("[measured] rotation vs glm::rotate<%s>: worst entry error xform %.2Lf eps, GLM %.2Lf eps\n", type_name<T>(), worst_x, worst_g);
     EXPECT_LE(worst_x, 8.0L);
     EXPECT_LE(worst_g, 16.0L);
 }
@@ -447,7 +396,7 @@ TYPED_TEST(Affine, TransformNormalAgreesWithGlmInverseTranspose) {
     xt::rng r(49);
     for (int i = 0; i < 300; ++i) {
         const xform::mat4<T> m = random_affine<T>(r);
-        const xform::vec3<T> n = random_unit<T>(r);
+        const xform::vec3<T> n = random_unit_vec3<T>(r);
         const auto g = glm::inverseTranspose(glm::mat<3, 3, T, glm::defaultp>(xform::to_glm(m))) * xform::to_glm(n);
         const xform::vec3<T> x = xform::transform_normal(m, n);
         const ld k = xt::cond_inf(xt::to_lmatn(xform::linear_part(m)));
@@ -480,7 +429,7 @@ TYPED_TEST(Affine, RotateIsMTimesRotation) {
     xt::rng r(52);
     for (int i = 0; i < 300; ++i) {
         const xform::mat4<T> m = random_mat4<T>(r);
-        const xform::vec3<T> axis = random_unit<T>(r);
+        const xform::vec3<T> axis = random_unit_vec3<T>(r);
         const T a = static_cast<T>(r.uniform(-4, 4));
         // The same product; within 2 eps since FMA contraction may differ between call sites.
         EXPECT_TRUE(xform::approx_equal(xform::rotate(m, a, axis), m * xform::rotation(axis, a), 2));
@@ -614,8 +563,8 @@ TYPED_TEST(Affine, TransformedNormalStaysPerpendicularToTransformedTangents) {
     ld worst = 0;
     for (int i = 0; i < 1000; ++i) {
         const xform::mat4<T> m = random_affine<T>(r);
-        const xform::vec3<T> n = random_unit<T>(r);
-        const xform::vec3<T> t1 = xform::normalize(xform::cross(n, random_unit<T>(r)));
+        const xform::vec3<T> n = random_unit_vec3<T>(r);
+        const xform::vec3<T> t1 = xform::normalize(xform::cross(n, random_unit_vec3<T>(r)));
         const xform::vec3<T> t2 = xform::cross(n, t1);
         const xform::vec3<T> nn = xform::transform_normal(m, n);
         const ld k = xt::cond_inf(xt::to_lmatn(xform::linear_part(m)));
@@ -628,7 +577,7 @@ TYPED_TEST(Affine, TransformedNormalStaysPerpendicularToTransformedTangents) {
             EXPECT_LE(cosine, (4 * k + 4) * xt::eps<T>() + k * in) << m;
         }
     }
-    std::printf("[measured] transform_normal<%s>: worst |cos(n', t')| %.3Lf cond eps\n", tname<T>(), worst);
+    std::printf("[measured] transform_normal<%s>: worst |cos(n', t')| %.3Lf cond eps\n", type_name<T>(), worst);
 }
 
 // The check above can fail: transforming a normal as a vector breaks perpendicularity under a
@@ -647,7 +596,7 @@ TYPED_TEST(Affine, TransformNormalIsTheNormalMatrixTimesN) {
     xt::rng r(60);
     for (int i = 0; i < 200; ++i) {
         const xform::mat4<T> m = random_affine<T>(r);
-        const xform::vec3<T> n = random_unit<T>(r);
+        const xform::vec3<T> n = random_unit_vec3<T>(r);
         // Bitwise equal without FMA; with it, the cross products of the inverse transpose may be
         // contracted differently at the two call sites, a difference of cond eps.
         const xform::vec3<T> a = xform::transform_normal(m, n), b = xform::normal_matrix(m) * n;
@@ -691,7 +640,7 @@ TYPED_TEST(Affine, RotationAboutPointFixesThePointAndTheAxisLine) {
     SCOPED_TRACE(xt::seed_trace());
     xt::rng r(62);
     for (int i = 0; i < 500; ++i) {
-        const xform::vec3<T> axis = random_unit<T>(r), p = random_vec3<T>(r, -50, 50);
+        const xform::vec3<T> axis = random_unit_vec3<T>(r), p = random_vec3<T>(r, -50, 50);
         const T a = static_cast<T>(r.uniform(-4, 4));
         const xform::mat4<T> m = xform::rotation_about_point(axis, a, p);
         const ld scale = static_cast<ld>(xform::max_abs(p));
@@ -707,7 +656,7 @@ TYPED_TEST(Affine, RotationAboutPointRotatesOtherPointsAboutTheLine) {
     SCOPED_TRACE(xt::seed_trace());
     xt::rng r(63);
     for (int i = 0; i < 500; ++i) {
-        const xform::vec3<T> axis = random_unit<T>(r), p = random_vec3<T>(r, -50, 50), q = random_vec3<T>(r, -50, 50);
+        const xform::vec3<T> axis = random_unit_vec3<T>(r), p = random_vec3<T>(r, -50, 50), q = random_vec3<T>(r, -50, 50);
         const T a = static_cast<T>(r.uniform(-4, 4));
         const xform::mat4<T> m = xform::rotation_about_point(axis, a, p);
         const xt::lmat3 rot = xt::rodrigues(xt::normalize(xt::to_ld(axis)), static_cast<ld>(a));
@@ -724,7 +673,7 @@ TYPED_TEST(Affine, RotationAboutPointIsTranslateRotateTranslateBack) {
     using T = TypeParam;
     xt::rng r(64);
     for (int i = 0; i < 300; ++i) {
-        const xform::vec3<T> axis = random_unit<T>(r), p = random_vec3<T>(r, -10, 10);
+        const xform::vec3<T> axis = random_unit_vec3<T>(r), p = random_vec3<T>(r, -10, 10);
         const T a = static_cast<T>(r.uniform(-4, 4));
         const xform::mat4<T> composed = xform::translation(p) * xform::rotation(axis, a) * xform::translation(-p);
         const ld err = static_cast<ld>(xform::max_abs(xform::rotation_about_point(axis, a, p) - composed));
@@ -797,7 +746,7 @@ TYPED_TEST(Affine, ScalingAlongScalesTheAxisAndKeepsThePerpendicularPlane) {
     SCOPED_TRACE(xt::seed_trace());
     xt::rng r(71);
     for (int i = 0; i < 500; ++i) {
-        const xform::vec3<T> n = random_unit<T>(r);
+        const xform::vec3<T> n = random_unit_vec3<T>(r);
         const T f = static_cast<T>(r.uniform(-4, 4));
         const xform::mat3<T> m = xform::linear::scaling_along(n, f);
         const ld scale = 1 + std::fabs(static_cast<ld>(f));

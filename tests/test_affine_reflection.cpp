@@ -2,12 +2,7 @@
 // h2d::reflection, against GLM's reflect2D/reflect3D (gtx/transform2) and long double; they
 // did not compile in the first affine.hpp (an ambiguous ADL call), so they have a file of
 // their own.
-#include <array>
-#include <cstdio>
-#include <limits>
-#include <string>
-#include <type_traits>
-#include <utility>
+#include <cmath>
 
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -15,66 +10,24 @@
 #include <glm/gtx/matrix_transform_2d.hpp>
 #include <glm/gtx/transform2.hpp>
 
-#include "ref4.hpp"
+#include "affine_support.hpp"
 #include "xform_test.hpp"
 
 namespace {
 
 using xt::ld;
-
+using xt::nan_v, xt::random_unit_vec3, xt::random_vec3;
 
 template <class T>
 class Affine : public ::testing::Test {};
 TYPED_TEST_SUITE(Affine, xt::Scalars, xt::ScalarNames);
-
-template <class T>
-T nan_v() {
-    return std::numeric_limits<T>::quiet_NaN();
-}
-template <class T>
-const char* tname() {
-    return sizeof(T) == 4 ? "float" : "double";
-}
-
-// Every entry of m equals rows[r][c] exactly (the lecture's matrices, in math order).
-template <class M, std::size_t N>
-void expect_rows(const M& m, const std::array<std::array<typename M::value_type, N>, N>& rows) {
-    static_assert(M::size == static_cast<int>(N), "size");
-    for (int r = 0; r < M::size; ++r)
-        for (int c = 0; c < M::size; ++c)
-            EXPECT_EQ(m.at(r, c), rows[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)]) << "row " << r << ", column " << c << "\n" << m;
-}
-
-template <class T>
-xform::vec3<T> random_vec3(xt::rng& r, ld lo, ld hi) {
-    return {static_cast<T>(r.uniform(lo, hi)), static_cast<T>(r.uniform(lo, hi)), static_cast<T>(r.uniform(lo, hi))};
-}
-template <class T>
-xform::vec3<T> random_unit(xt::rng& r) {
-    return xt::from_ld<T>(r.unit_vector());
-}
-// A random 4x4 with every entry in [-2, 2] (a general, non-affine matrix).
-template <class T>
-xform::mat4<T> random_mat4(xt::rng& r) {
-    return xt::from_lmatn<T, 4>(xt::random_lmatn<4>(r) * 2);
-}
-// translation * rotation * non-uniform scale * shear, rounded to T.
-template <class T>
-xform::mat4<T> random_affine(xt::rng& r) {
-    xform::shear_factors<T> h;
-    h.xy = static_cast<T>(r.uniform(-0.8L, 0.8L));
-    h.zx = static_cast<T>(r.uniform(-0.8L, 0.8L));
-    h.yz = static_cast<T>(r.uniform(-0.8L, 0.8L));
-    return xform::translation(random_vec3<T>(r, -10, 10)) * xform::to_mat4(xt::from_ld<T>(r.unit_quat())) *
-           xform::scaling(random_vec3<T>(r, 0.1L, 10)) * xform::shearing(h);
-}
 
 // transform2's reflect3D / reflect2D reflect through a plane (line) through the origin.
 TYPED_TEST(Affine, ReflectionsAgreeWithGlmReflect) {
     using T = TypeParam;
     xt::rng r(48);
     for (int i = 0; i < 100; ++i) {
-        const xform::vec3<T> n = random_unit<T>(r);
+        const xform::vec3<T> n = random_unit_vec3<T>(r);
         const glm::mat<4, 4, T, glm::defaultp> id4(1);
         EXPECT_TRUE(xform::approx_equal(xform::reflection(n, xform::vec3<T>()), xform::from_glm(glm::reflect3D(id4, xform::to_glm(n))), 2));
         EXPECT_TRUE(xform::approx_equal(xform::linear::reflection(n),
@@ -91,7 +44,7 @@ TYPED_TEST(Affine, ReflectionIsAnInvolution) {
     using T = TypeParam;
     xt::rng r(66);
     for (int i = 0; i < 300; ++i) {
-        const xform::vec3<T> n = random_unit<T>(r), p = random_vec3<T>(r, -10, 10);
+        const xform::vec3<T> n = random_unit_vec3<T>(r), p = random_vec3<T>(r, -10, 10);
         const xform::mat4<T> m = xform::reflection(n, p);
         const ld scale = 1 + static_cast<ld>(xform::max_abs(p));
         XT_EXPECT_EPS(T, xt::max_abs(xt::to_lmatn(m * m) - xt::lmat4()) / scale, 16);
@@ -104,7 +57,7 @@ TYPED_TEST(Affine, ReflectionHasDeterminantMinusOne) {
     using T = TypeParam;
     xt::rng r(67);
     for (int i = 0; i < 300; ++i) {
-        const xform::vec3<T> n = random_unit<T>(r);
+        const xform::vec3<T> n = random_unit_vec3<T>(r);
         XT_EXPECT_EPS(T, std::fabs(xt::determinant(xt::to_lmatn(xform::linear::reflection(n))) + 1), 8);
         XT_EXPECT_EPS(T, std::fabs(xt::determinant(xt::to_lmatn(xform::reflection(n, random_vec3<T>(r, -5, 5)))) + 1), 8);
     }
@@ -115,7 +68,7 @@ TYPED_TEST(Affine, ReflectionFixesThePlaneAndMirrorsOtherPoints) {
     SCOPED_TRACE(xt::seed_trace());
     xt::rng r(68);
     for (int i = 0; i < 500; ++i) {
-        const xform::vec3<T> n = random_unit<T>(r), p = random_vec3<T>(r, -10, 10);
+        const xform::vec3<T> n = random_unit_vec3<T>(r), p = random_vec3<T>(r, -10, 10);
         const xform::mat4<T> m = xform::reflection(n, p);
         const xt::lvec3 nl = xt::to_ld(n), pl = xt::to_ld(p);
         // A point on the plane: p plus a vector perpendicular to n (in long double, then rounded).
@@ -134,7 +87,7 @@ TYPED_TEST(Affine, LinearReflectionNegatesTheNormalAndKeepsThePlane) {
     using T = TypeParam;
     xt::rng r(69);
     for (int i = 0; i < 300; ++i) {
-        const xform::vec3<T> n = random_unit<T>(r);
+        const xform::vec3<T> n = random_unit_vec3<T>(r);
         const xform::mat3<T> l = xform::linear::reflection(n);
         XT_EXPECT_EPS(T, xt::max_abs_diff(-xt::to_ld(n), l * n), 6);
         const xform::vec3<T> t = xt::from_ld<T>(xt::cross(xt::to_ld(n), r.unit_vector()));
@@ -145,7 +98,7 @@ TYPED_TEST(Affine, LinearReflectionNegatesTheNormalAndKeepsThePlane) {
 TYPED_TEST(Affine, ScalingAlongByMinusOneIsTheReflection) {
     using T = TypeParam;
     xt::rng r(72);
-    const xform::vec3<T> n = random_unit<T>(r);
+    const xform::vec3<T> n = random_unit_vec3<T>(r);
     EXPECT_EQ(xform::linear::scaling_along(n, T(-1)), xform::linear::reflection(n));
     EXPECT_EQ(xform::scaling_along(n, T(-1)), xform::reflection(n, xform::vec3<T>()));
     EXPECT_EQ(xform::linear::scaling_along(xform::vec3<T>(0, 1, 0), T(3)), xform::linear::scaling(xform::vec3<T>(1, 3, 1)));

@@ -28,6 +28,7 @@ namespace xf = xform;
 namespace {
 
 using xt::ld;
+using xt::type_name;
 
 #if defined(__FMA__) || defined(__FP_FAST_FMA) || defined(__FP_FAST_FMAF)
 constexpr bool kMayFuse = true;  // transform_point may be contracted: compare within tolerance
@@ -308,11 +309,6 @@ bool all_infinite(const B& b) {
     for (int i = 0; i < B::dim; ++i)
         if (!(b.lo[i] == -inf_v<T> && b.hi[i] == inf_v<T>)) return false;
     return true;
-}
-
-template <class T>
-const char* type_name() {
-    return std::is_same_v<T, float> ? "float" : "double";
 }
 
 template <class T>

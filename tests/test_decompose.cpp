@@ -3,10 +3,7 @@
 // projective and non-finite input, and GLM's `decompose` (gtx/matrix_decompose.hpp): agreement
 // where the policies agree, and its defects and policy differences recorded.
 #include <cmath>
-#include <cstdio>
-#include <iomanip>
 #include <limits>
-#include <sstream>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -15,6 +12,7 @@
 #include <glm/gtx/matrix_decompose.hpp>
 #include <xform/decompose.hpp>
 
+#include "core_support.hpp"
 #include "rotation_reference.hpp"
 #include "xform_test.hpp"
 
@@ -23,73 +21,13 @@ namespace {
 using xt::ld;
 using xt::lquat;
 using xt::lvec3;
+using xt::any_nan, xt::nan_v, xt::random_unit_quat, xt::record_glm_defect, xt::record_glm_policy, xt::record_measured,
+    xt::rel_mat_err, xt::str, xt::type_name, xt::worst_case;
 
 template <class T>
 class Decompose : public ::testing::Test {};
 TYPED_TEST_SUITE(Decompose, xt::Scalars, xt::ScalarNames);
 
-// ---- local test helpers (kept here: tests/support has no committed equivalent yet) ----------
-
-/// Keeps the largest error seen (NaN counts as worst) and a description of its input.
-struct worst_case {
-    ld err = 0;
-    std::string where = "(no samples)";
-    bool have = false;
-    template <class F>
-    void add(ld e, F&& describe) {
-        if (!have || std::isnan(e) || (!std::isnan(err) && e > err)) {
-            err = e;
-            where = describe();
-            have = true;
-        }
-    }
-};
-
-/// Full-precision text of a printable value.
-template <class X>
-std::string str(const X& x) {
-    std::ostringstream os;
-    os << std::setprecision(std::numeric_limits<ld>::max_digits10) << x;
-    return os.str();
-}
-
-template <class T>
-const char* type_name() {
-    return std::is_same_v<T, float> ? "float" : "double";
-}
-
-/// Prints a measured worst case in eps and records it as a test property.
-[[maybe_unused]] inline void record_measured(const std::string& what, ld value_in_eps) {
-    std::printf("[measured] %s: %.3Lg eps\n", what.c_str(), value_in_eps);
-    ::testing::Test::RecordProperty("measured", what + ": " + str(static_cast<double>(value_in_eps)) + " eps");
-}
-
-/// Prints a measured GLM divergence (GLM 0.9.9.8) and records it as a test property.
-[[maybe_unused]] inline void record_glm_defect(const std::string& what, const std::string& observed) {
-    std::printf("[glm defect] %s: %s\n", what.c_str(), observed.c_str());
-    ::testing::Test::RecordProperty("glm_defect", what + ": " + observed);
-}
-
-/// Prints a policy difference from GLM and records it as a test property.
-[[maybe_unused]] inline void record_glm_policy(const std::string& what, const std::string& observed) {
-    std::printf("[glm policy] %s: %s\n", what.c_str(), observed.c_str());
-    ::testing::Test::RecordProperty("glm_policy", what + ": " + observed);
-}
-
-
-template <class T>
-T nan_v() {
-    return std::numeric_limits<T>::quiet_NaN();
-}
-
-template <class T>
-bool any_nan(const xform::quat<T>& q) {
-    return std::isnan(q.x) || std::isnan(q.y) || std::isnan(q.z) || std::isnan(q.w);
-}
-template <class T>
-bool any_nan(const xform::vec3<T>& v) {
-    return std::isnan(v.x) || std::isnan(v.y) || std::isnan(v.z);
-}
 template <class T>
 bool any_nan(const xform::decomposition<T>& d) {
     return any_nan(d.translation) || any_nan(d.rotation) || any_nan(d.scale) || std::isnan(d.shear.xy) ||
@@ -103,24 +41,6 @@ bool all_nan(const xform::mat4<T>& m) {
     return true;
 }
 
-/// max_ij |a_ij - b_ij| / max(1, max |a_ij|): the error of approx_equal's metric, in absolute units.
-template <class T>
-ld rel_mat_err(const xform::mat4<T>& a, const xform::mat4<T>& b) {
-    ld e = 0, s = 1;
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) {
-            e = std::fmax(e, std::fabs(static_cast<ld>(a[c][r]) - static_cast<ld>(b[c][r])));
-            s = std::fmax(s, std::fabs(static_cast<ld>(a[c][r])));
-        }
-    return e / s;
-}
-
-/// A unit quaternion uniformly at random, rounded to T.
-template <class T>
-xform::quat<T> unit_q(xt::rng& r) {
-    return xt::from_ld<T>(r.unit_quat());
-}
-
 /// Random parts: translation in [-10, 10), a uniform rotation, scales of magnitude 10^[-1, 1)
 /// (positive, or z negative when `negative_z`), shear factors in [-shear, shear).
 template <class T>
@@ -128,7 +48,7 @@ xform::decomposition<T> random_parts(xt::rng& r, ld shear = 1, bool negative_z =
     xform::decomposition<T> d;
     d.translation = xform::vec3<T>(static_cast<T>(r.uniform(-10, 10)), static_cast<T>(r.uniform(-10, 10)),
                                    static_cast<T>(r.uniform(-10, 10)));
-    d.rotation = unit_q<T>(r);
+    d.rotation = random_unit_quat<T>(r);
     if (d.rotation.w < T(0)) d.rotation = -d.rotation;
     for (int i = 0; i < 3; ++i) d.scale[i] = static_cast<T>(std::pow(10.0L, r.uniform(-1, 1)));
     if (negative_z) d.scale.z = -d.scale.z;

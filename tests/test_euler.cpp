@@ -19,21 +19,13 @@
 
 namespace {
 
-using xform::euler_angles;
-using xform::euler_order;
-using xform::euler_result;
-using xt::ld;
-using xt::euler::order_spec;
-using xt::euler::order_specs;
+using xform::euler_angles, xform::euler_order, xform::euler_result;
+using xt::ld, xt::nan_v, xt::euler::order_spec, xt::euler::order_specs;
 
 template <class T>
 class Euler : public ::testing::Test {};
 TYPED_TEST_SUITE(Euler, xt::Scalars, xt::ScalarNames);
 
-template <class T>
-T nan() {
-    return std::numeric_limits<T>::quiet_NaN();
-}
 template <class T>
 T eps() {
     return std::numeric_limits<T>::epsilon();
@@ -282,9 +274,9 @@ TYPED_TEST(Euler, AnglesBeyondTwoPiComposeAsTheirRemainder) {
 TYPED_TEST(Euler, CompositionOfNanIsNan) {
     using T = TypeParam;
     for (const order_spec& s : order_specs()) {
-        const xform::mat3<T> m = xform::euler_to_mat3(s.order, euler_angles<T>{T(0.1), nan<T>(), T(0.2)});
+        const xform::mat3<T> m = xform::euler_to_mat3(s.order, euler_angles<T>{T(0.1), nan_v<T>(), T(0.2)});
         EXPECT_TRUE(std::isnan(xform::max_abs(m))) << s.name;
-        const xform::quat<T> q = xform::euler_to_quat(s.order, euler_angles<T>{nan<T>(), T(0.1), T(0.2)});
+        const xform::quat<T> q = xform::euler_to_quat(s.order, euler_angles<T>{nan_v<T>(), T(0.1), T(0.2)});
         EXPECT_TRUE(std::isnan(q.w)) << s.name;
     }
 }
@@ -635,7 +627,7 @@ TYPED_TEST(Euler, AtLockTwoDifferentTriplesGiveTheSameMatrixAndTheSplitIsFirstZe
 TYPED_TEST(Euler, NanMatrixGivesNanAnglesAndNoLockFlag) {
     using T = TypeParam;
     xform::mat3<T> m;
-    for (int c = 0; c < 3; ++c) m[c] = xform::vec3<T>(nan<T>());
+    for (int c = 0; c < 3; ++c) m[c] = xform::vec3<T>(nan_v<T>());
     for (const order_spec& s : order_specs()) {
         const euler_result<T> x = xform::euler_from_mat3(s.order, m);
         EXPECT_TRUE(std::isnan(x.angles.first) && std::isnan(x.angles.second) && std::isnan(x.angles.third)) << s.name;
@@ -648,7 +640,7 @@ TYPED_TEST(Euler, NanInAnyQuaternionComponentGivesANanAngle) {
     const xform::quat<T> base = xform::euler_to_quat(euler_order::intrinsic_xyz, euler_angles<T>{T(0.3), T(0.4), T(0.5)});
     for (int c = 0; c < 4; ++c) {
         xform::quat<T> q = base;
-        q.data()[c] = nan<T>();
+        q.data()[c] = nan_v<T>();
         for (const order_spec& s : order_specs()) {
             const euler_angles<T> e = xform::euler_from_quat(s.order, q).angles;
             EXPECT_TRUE(std::isnan(e.first) || std::isnan(e.second) || std::isnan(e.third)) << s.name << " component " << c;

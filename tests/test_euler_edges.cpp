@@ -2,7 +2,6 @@
 // fixed here: the lock threshold's cost, the extrinsic lock split, NaN propagation on every
 // path, q and -q with signed zeros, and extreme quaternion scales.
 #include <cmath>
-#include <limits>
 #include <sstream>
 #include <string>
 
@@ -11,21 +10,12 @@
 
 namespace {
 
-using xform::euler_angles;
-using xform::euler_order;
-using xform::euler_result;
-using xt::ld;
-using xt::euler::order_spec;
-using xt::euler::order_specs;
+using xform::euler_angles, xform::euler_result;
+using xt::ld, xt::nan_v, xt::euler::order_spec, xt::euler::order_specs;
 
 template <class T>
 class EulerEdges : public ::testing::Test {};
 TYPED_TEST_SUITE(EulerEdges, xt::Scalars, xt::ScalarNames);
-
-template <class T>
-T nan() {
-    return std::numeric_limits<T>::quiet_NaN();
-}
 
 // Defect 1: at the default threshold (4 eps) the lock branch forces the first angle to 0 for
 // rotations up to 4 eps from lock; the split is exact only at exact lock and costs up to twice
@@ -111,7 +101,7 @@ TYPED_TEST(EulerEdges, NanAnywhereGivesThreeNanAnglesAndNoLock) {
             for (int c = 0; c < 3; ++c)
                 for (int rr = 0; rr < 3; ++rr) {
                     xform::mat3<T> n = m;
-                    n[c][rr] = nan<T>();
+                    n[c][rr] = nan_v<T>();
                     const euler_result<T> x = xform::euler_from_mat3(s.order, n);
                     EXPECT_TRUE(std::isnan(x.angles.first) && std::isnan(x.angles.second) && std::isnan(x.angles.third))
                         << s.name << " NaN at column " << c << " row " << rr << ": " << x.angles.first << ' ' << x.angles.second << ' '
@@ -121,7 +111,7 @@ TYPED_TEST(EulerEdges, NanAnywhereGivesThreeNanAnglesAndNoLock) {
             const xform::quat<T> q = xform::euler_to_quat(s.order, e);
             for (int c = 0; c < 4; ++c) {
                 xform::quat<T> n = q;
-                n.data()[c] = nan<T>();
+                n.data()[c] = nan_v<T>();
                 const euler_result<T> x = xform::euler_from_quat(s.order, n);
                 EXPECT_TRUE(std::isnan(x.angles.first) && std::isnan(x.angles.second) && std::isnan(x.angles.third))
                     << s.name << " NaN in component " << c << ": " << x.angles.first << ' ' << x.angles.second << ' ' << x.angles.third;

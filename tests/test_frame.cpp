@@ -24,24 +24,11 @@ namespace {
 using xt::ld;
 using xt::lmat3;
 using xt::lvec3;
-
-template <class T>
-const char* type_name() {
-    return sizeof(T) == 4 ? "float" : "double";
-}
+using xt::inf_v, xt::nan_v, xt::type_name;
 
 template <class T>
 class Frame : public ::testing::Test {};
 TYPED_TEST_SUITE(Frame, xt::Scalars, xt::ScalarNames);
-
-template <class T>
-T nan() {
-    return std::numeric_limits<T>::quiet_NaN();
-}
-template <class T>
-T inf() {
-    return std::numeric_limits<T>::infinity();
-}
 
 template <class T>
 bool all_nan(const xform::mat3<T>& m) {
@@ -303,11 +290,11 @@ TYPED_TEST(Frame, AimedFramesHaveTheDocumentedEdges) {
     using V = xform::vec3<T>;
     for (const aimed<T>& f : aimed_frames<T>()) {
         EXPECT_EQ(f.fn(V(), V(0, 1, 1)), xform::mat3<T>::identity()) << f.name;
-        EXPECT_TRUE(all_nan(f.fn(V(nan<T>(), 0, 1), V(0, 1, 0)))) << f.name;
-        EXPECT_TRUE(all_nan(f.fn(V(1, 0, 0), V(0, nan<T>(), 0)))) << f.name;
-        EXPECT_TRUE(all_nan(f.fn(V(), V(0, nan<T>(), 0)))) << f.name;
-        EXPECT_TRUE(all_nan(f.fn(V(inf<T>(), 0, 0), V(0, 1, 0)))) << f.name;
-        EXPECT_TRUE(all_nan(f.fn(V(1, 2, 3), V(0, -inf<T>(), 0)))) << f.name;
+        EXPECT_TRUE(all_nan(f.fn(V(nan_v<T>(), 0, 1), V(0, 1, 0)))) << f.name;
+        EXPECT_TRUE(all_nan(f.fn(V(1, 0, 0), V(0, nan_v<T>(), 0)))) << f.name;
+        EXPECT_TRUE(all_nan(f.fn(V(), V(0, nan_v<T>(), 0)))) << f.name;
+        EXPECT_TRUE(all_nan(f.fn(V(inf_v<T>(), 0, 0), V(0, 1, 0)))) << f.name;
+        EXPECT_TRUE(all_nan(f.fn(V(1, 2, 3), V(0, -inf_v<T>(), 0)))) << f.name;
         // the aimed axis itself: identity, whatever the hint's magnitude, and with a parallel hint
         V axis, hint_axis;
         axis[f.primary] = T(1);
@@ -533,12 +520,12 @@ TYPED_TEST(Frame, LookEdgesZeroForwardAndNan) {
     const xform::mat4<T> v = xform::look_at(eye, eye, V(0, 1, 0));
     EXPECT_EQ(v, xform::mat4<T>(xform::vec4<T>(1, 0, 0, 0), xform::vec4<T>(0, 1, 0, 0), xform::vec4<T>(0, 0, 1, 0),
                                 xform::vec4<T>(-1, 2, -3, 1)));
-    EXPECT_TRUE(all_nan(xform::look_rotation(V(nan<T>(), 0, -1), V(0, 1, 0))));
-    EXPECT_TRUE(all_nan(xform::look_rotation(V(0, 0, -1), V(0, nan<T>(), 0))));
-    EXPECT_TRUE(all_nan(xform::look_rotation(V(0, 0, -1), V(inf<T>(), 1, 0))));
-    EXPECT_TRUE(any_nan(xform::quat_look_rotation(V(0, 0, -1), V(0, nan<T>(), 0))));
-    EXPECT_TRUE(any_nan(xform::look_at(V(nan<T>(), 0, 0), V(0, 0, -1), V(0, 1, 0))));
-    EXPECT_TRUE(any_nan(xform::look_at(V(0, 0, 0), V(0, 0, -1), V(0, 1, nan<T>()))));
+    EXPECT_TRUE(all_nan(xform::look_rotation(V(nan_v<T>(), 0, -1), V(0, 1, 0))));
+    EXPECT_TRUE(all_nan(xform::look_rotation(V(0, 0, -1), V(0, nan_v<T>(), 0))));
+    EXPECT_TRUE(all_nan(xform::look_rotation(V(0, 0, -1), V(inf_v<T>(), 1, 0))));
+    EXPECT_TRUE(any_nan(xform::quat_look_rotation(V(0, 0, -1), V(0, nan_v<T>(), 0))));
+    EXPECT_TRUE(any_nan(xform::look_at(V(nan_v<T>(), 0, 0), V(0, 0, -1), V(0, 1, 0))));
+    EXPECT_TRUE(any_nan(xform::look_at(V(0, 0, 0), V(0, 0, -1), V(0, 1, nan_v<T>()))));
     const T big = std::numeric_limits<T>::max();
     EXPECT_TRUE(any_nan(xform::look_at(V(-big, 0, 0), V(big, 0, 0), V(0, 1, 0))));  // target - eye overflows
 }
@@ -720,7 +707,7 @@ TYPED_TEST(Frame, NearestRotationEdgesNanAndInfinity) {
     using T = TypeParam;
     for (int c = 0; c < 3; ++c)
         for (int k = 0; k < 3; ++k)
-            for (const T bad : {nan<T>(), inf<T>(), -inf<T>()}) {
+            for (const T bad : {nan_v<T>(), inf_v<T>(), -inf_v<T>()}) {
                 xform::mat3<T> m = xform::mat3<T>::identity() * T(2);
                 m[c][k] = bad;
                 EXPECT_TRUE(all_nan(xform::nearest_rotation(m)));

@@ -3,10 +3,7 @@
 // q0 (q0* q1)^t), the edges (t = 0 and 1, extrapolation, q1 == +-q0, zero and NaN input), and
 // GLM's slerp, mix, lerp and fastMix, with GLM's `mix` NaN recorded.
 #include <cmath>
-#include <cstdio>
-#include <iomanip>
 #include <limits>
-#include <sstream>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -15,64 +12,19 @@
 #include <glm/gtx/quaternion.hpp>
 #include <xform/interpolate.hpp>
 
+#include "core_support.hpp"
 #include "xform_test.hpp"
 
 namespace {
 
 using xt::ld;
 using xt::lquat;
+using xt::any_nan, xt::random_unit_quat, xt::record_glm_defect, xt::record_measured, xt::str, xt::type_name,
+    xt::worst_case;
 
 template <class T>
 class Interpolate : public ::testing::Test {};
 TYPED_TEST_SUITE(Interpolate, xt::Scalars, xt::ScalarNames);
-
-// ---- local test helpers (kept here: tests/support has no committed equivalent yet) ----------
-
-/// Keeps the largest error seen (NaN counts as worst) and a description of its input.
-struct worst_case {
-    ld err = 0;
-    std::string where = "(no samples)";
-    bool have = false;
-    template <class F>
-    void add(ld e, F&& describe) {
-        if (!have || std::isnan(e) || (!std::isnan(err) && e > err)) {
-            err = e;
-            where = describe();
-            have = true;
-        }
-    }
-};
-
-/// Full-precision text of a printable value.
-template <class X>
-std::string str(const X& x) {
-    std::ostringstream os;
-    os << std::setprecision(std::numeric_limits<ld>::max_digits10) << x;
-    return os.str();
-}
-
-template <class T>
-const char* type_name() {
-    return std::is_same_v<T, float> ? "float" : "double";
-}
-
-/// Prints a measured worst case in eps and records it as a test property.
-[[maybe_unused]] inline void record_measured(const std::string& what, ld value_in_eps) {
-    std::printf("[measured] %s: %.3Lg eps\n", what.c_str(), value_in_eps);
-    ::testing::Test::RecordProperty("measured", what + ": " + str(static_cast<double>(value_in_eps)) + " eps");
-}
-
-/// Prints a measured GLM divergence (GLM 0.9.9.8) and records it as a test property.
-[[maybe_unused]] inline void record_glm_defect(const std::string& what, const std::string& observed) {
-    std::printf("[glm defect] %s: %s\n", what.c_str(), observed.c_str());
-    ::testing::Test::RecordProperty("glm_defect", what + ": " + observed);
-}
-
-/// Prints a policy difference from GLM and records it as a test property.
-[[maybe_unused]] inline void record_glm_policy(const std::string& what, const std::string& observed) {
-    std::printf("[glm policy] %s: %s\n", what.c_str(), observed.c_str());
-    ::testing::Test::RecordProperty("glm_policy", what + ": " + observed);
-}
 
 // ---- long double quaternion helpers ----------------------------------------------------------
 
@@ -123,17 +75,6 @@ ld max_diff(const lquat& ref, const xform::quat<T>& q) {
     ld e = std::fmax(std::fmax(std::fabs(d.x), std::fabs(d.y)), std::fmax(std::fabs(d.z), std::fabs(d.w)));
     if (std::isnan(d.x) || std::isnan(d.y) || std::isnan(d.z) || std::isnan(d.w)) e = std::numeric_limits<ld>::quiet_NaN();
     return e;
-}
-
-/// A uniformly random unit quaternion (Shoemake), rounded to T.
-template <class T>
-xform::quat<T> unit_q(xt::rng& r) {
-    return xt::from_ld<T>(r.unit_quat());
-}
-
-template <class T>
-bool any_nan(const xform::quat<T>& q) {
-    return std::isnan(q.x) || std::isnan(q.y) || std::isnan(q.z) || std::isnan(q.w);
 }
 
 /// Pairs (q0, q1) over the regimes of ALGORITHMS.md: q1 = q0 * (rotation by theta about an axis)
@@ -241,7 +182,7 @@ TYPED_TEST(Interpolate, SlerpEndpointsAreExactAndTheShortPathFlips) {
     using T = TypeParam;
     xt::rng r(103);
     for (int i = 0; i < 200; ++i) {
-        const xform::quat<T> q0 = unit_q<T>(r), q1 = unit_q<T>(r);
+        const xform::quat<T> q0 = random_unit_quat<T>(r), q1 = random_unit_quat<T>(r);
         const xform::quat<T> p = xform::dot(q0, q1) < T(0) ? -q1 : q1;
         EXPECT_EQ(xform::slerp(q0, q1, T(0)), q0);
         EXPECT_EQ(xform::slerp(q0, q1, T(1)), p);
@@ -255,7 +196,7 @@ TYPED_TEST(Interpolate, SlerpMovesAtConstantAngularSpeed) {
     using T = TypeParam;
     xt::rng r(104);
     for (int i = 0; i < 50; ++i) {
-        const xform::quat<T> q0 = unit_q<T>(r), q1 = unit_q<T>(r);
+        const xform::quat<T> q0 = random_unit_quat<T>(r), q1 = random_unit_quat<T>(r);
         const T total = xform::angular_distance(q0, q1);
         for (const T t : {T(0.1), T(0.3), T(0.5), T(0.8), T(1.3)}) {
             const T step = xform::angular_distance(xform::slerp(q0, q1, t), xform::slerp(q0, q1, t + T(0.1)));
@@ -268,7 +209,7 @@ TYPED_TEST(Interpolate, SlerpIsNeverNanForFiniteUnitInput) {
     using T = TypeParam;
     xt::rng r(105);
     for (int i = 0; i < 100; ++i) {
-        const xform::quat<T> q = unit_q<T>(r);
+        const xform::quat<T> q = random_unit_quat<T>(r);
         for (const T t : t_values<T>()) {
             EXPECT_FALSE(any_nan(xform::slerp(q, q, t)));
             EXPECT_FALSE(any_nan(xform::slerp(q, -q, t)));  // the same rotation: flips to q
@@ -305,7 +246,7 @@ TYPED_TEST(Interpolate, SlerpOfEqualNonUnitNormsKeepsTheNorm) {
     using T = TypeParam;
     xt::rng r(106);
     for (int i = 0; i < 50; ++i) {
-        const xform::quat<T> q0 = unit_q<T>(r) * T(3), q1 = unit_q<T>(r) * T(3);
+        const xform::quat<T> q0 = random_unit_quat<T>(r) * T(3), q1 = random_unit_quat<T>(r) * T(3);
         const xform::quat<T> q = xform::slerp(q0, q1, T(0.4));
         EXPECT_NEAR(xform::norm(q), T(3), 16 * std::numeric_limits<T>::epsilon());
         EXPECT_TRUE(xform::same_rotation(q, xform::slerp(xform::normalize(q0), xform::normalize(q1), T(0.4)), 8));
@@ -318,8 +259,8 @@ TYPED_TEST(Interpolate, SlerpLongIsSlerpWhereTheDotIsNonNegative) {
     using T = TypeParam;
     xt::rng r(107);
     for (int i = 0; i < 200; ++i) {
-        const xform::quat<T> q0 = unit_q<T>(r);
-        xform::quat<T> q1 = unit_q<T>(r);
+        const xform::quat<T> q0 = random_unit_quat<T>(r);
+        xform::quat<T> q1 = random_unit_quat<T>(r);
         if (xform::dot(q0, q1) < T(0)) q1 = -q1;
         // The same code path: bitwise equal unless multiply-adds are contracted differently.
         for (const T t : t_values<T>()) EXPECT_TRUE(xform::approx_equal(xform::slerp_long(q0, q1, t), xform::slerp(q0, q1, t), 1));
@@ -395,7 +336,7 @@ TYPED_TEST(Interpolate, NlerpFollowsSlerpsPathAndEndpoints) {
     using T = TypeParam;
     xt::rng r(110);
     for (int i = 0; i < 100; ++i) {
-        const xform::quat<T> q0 = unit_q<T>(r), q1 = unit_q<T>(r);
+        const xform::quat<T> q0 = random_unit_quat<T>(r), q1 = random_unit_quat<T>(r);
         EXPECT_TRUE(xform::approx_equal(xform::nlerp(q0, q1, T(0)), q0, 1));
         EXPECT_TRUE(xform::same_rotation(xform::nlerp(q0, q1, T(1)), q1, 4));
         // The midpoint of the same arc is the same point.
@@ -439,7 +380,7 @@ TYPED_TEST(Interpolate, GlmMixIsTheLongPathAndGivesNanJustBelowMinusOne) {
     xt::rng r(112);
     // Where the dot is comfortably above -1, GLM's mix (no flip) is slerp_long.
     for (int i = 0; i < 200; ++i) {
-        const xform::quat<T> q0 = unit_q<T>(r), q1 = unit_q<T>(r);
+        const xform::quat<T> q0 = random_unit_quat<T>(r), q1 = random_unit_quat<T>(r);
         if (xform::dot(q0, q1) < T(-0.9)) continue;
         const xform::quat<T> g = xform::from_glm(glm::mix(xform::to_glm(q0), xform::to_glm(q1), T(0.3)));
         EXPECT_TRUE(xform::approx_equal(g, xform::slerp_long(q0, q1, T(0.3)), 64)) << q0 << q1;
@@ -449,7 +390,7 @@ TYPED_TEST(Interpolate, GlmMixIsTheLongPathAndGivesNanJustBelowMinusOne) {
     int found = 0;
     std::string example;
     for (int i = 0; i < 10000 && found < 20; ++i) {
-        const xform::quat<T> q = unit_q<T>(r);
+        const xform::quat<T> q = random_unit_quat<T>(r);
         if (!(glm::dot(xform::to_glm(q), xform::to_glm(-q)) < T(-1))) continue;  // GLM's own dot
         const auto g = glm::mix(xform::to_glm(q), xform::to_glm(-q), T(0.5));
         EXPECT_TRUE(std::isnan(g.x) || std::isnan(g.w)) << q;
@@ -472,8 +413,8 @@ TYPED_TEST(Interpolate, GlmLerpAndFastMixAreNlerpWithoutTheFlip) {
     using T = TypeParam;
     xt::rng r(113);
     for (int i = 0; i < 200; ++i) {
-        const xform::quat<T> q0 = unit_q<T>(r);
-        xform::quat<T> q1 = unit_q<T>(r);
+        const xform::quat<T> q0 = random_unit_quat<T>(r);
+        xform::quat<T> q1 = random_unit_quat<T>(r);
         if (xform::dot(q0, q1) < T(0)) q1 = -q1;  // GLM neither flips
         const xform::quat<T> fm = xform::from_glm(glm::fastMix(xform::to_glm(q0), xform::to_glm(q1), T(0.3)));
         const xform::quat<T> lm = xform::from_glm(glm::normalize(glm::lerp(xform::to_glm(q0), xform::to_glm(q1), T(0.3))));

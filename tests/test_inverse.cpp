@@ -14,9 +14,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <limits>
-#include <string>
 #include <optional>
-#include <type_traits>
 
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/matrix.hpp>
@@ -27,31 +25,14 @@
 namespace {
 
 using xt::ld;
-
-// Names the typed instantiations float and double (and gives TYPED_TEST_SUITE the third
-// argument that clang's C++17 -Wpedantic asks for).
-struct scalar_names {
-    template <class T>
-    static std::string GetName(int) {
-        return std::is_same_v<T, float> ? "float" : "double";
-    }
-};
+using xt::inf_v, xt::nan_v;
 
 template <class T>
 class Inverse : public ::testing::Test {};
-TYPED_TEST_SUITE(Inverse, xt::Scalars, scalar_names);
-
-template <class T>
-T nan_v() {
-    return std::numeric_limits<T>::quiet_NaN();
-}
-template <class T>
-T inf_v() {
-    return std::numeric_limits<T>::infinity();
-}
+TYPED_TEST_SUITE(Inverse, xt::Scalars, xt::ScalarNames);
 
 template <class T, int N>
-using xmat = typename xt::xmat_of<T, N>::type;
+using xmat = xt::mat_t<T, N>;
 
 // A random N x N matrix, rounded to T, whose condition number keeps the comparison meaningful
 // (cond_inf * eps <= 1e-3); returns the long double copy of the rounded matrix too.

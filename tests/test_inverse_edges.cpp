@@ -22,7 +22,7 @@ class InverseEdges : public ::testing::Test {};
 TYPED_TEST_SUITE(InverseEdges, xt::Scalars, xt::ScalarNames);
 
 template <class T, int N>
-using xmat = typename xt::xmat_of<T, N>::type;
+using xmat = xt::mat_t<T, N>;
 
 template <int N>
 xt::lmatn<N> low_rank(xt::rng& r, int rank) {

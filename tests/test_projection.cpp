@@ -15,8 +15,6 @@
 #include <array>
 #include <cstdio>
 #include <limits>
-#include <string>
-#include <type_traits>
 
 #include <glm/ext/matrix_clip_space.hpp>
 
@@ -26,26 +24,13 @@
 namespace {
 
 using xt::ld;
+using xt::nan_v;
 using xform::depth_order;
 using xform::depth_range;
 
-// Names the typed instantiations float and double (and gives TYPED_TEST_SUITE the third
-// argument that clang's C++17 -Wpedantic asks for).
-struct scalar_names {
-    template <class T>
-    static std::string GetName(int) {
-        return std::is_same_v<T, float> ? "float" : "double";
-    }
-};
-
 template <class T>
 class Projection : public ::testing::Test {};
-TYPED_TEST_SUITE(Projection, xt::Scalars, scalar_names);
-
-template <class T>
-T nan_v() {
-    return std::numeric_limits<T>::quiet_NaN();
-}
+TYPED_TEST_SUITE(Projection, xt::Scalars, xt::ScalarNames);
 
 constexpr std::array<depth_range, 2> ranges = {depth_range::negative_one_to_one, depth_range::zero_to_one};
 constexpr std::array<depth_order, 2> orders = {depth_order::standard, depth_order::reversed};

@@ -2,10 +2,7 @@
 // point and vector transforms, interpolation and normalization, against long double references
 // and GLM (mat4 builders, affineInverse, dual quaternions, gtx/matrix_interpolation).
 #include <cmath>
-#include <cstdio>
-#include <iomanip>
 #include <limits>
-#include <sstream>
 #include <string>
 #include <type_traits>
 
@@ -15,6 +12,7 @@
 #include <glm/gtx/matrix_interpolation.hpp>
 #include <xform/rigid.hpp>
 
+#include "core_support.hpp"
 #include "xform_test.hpp"
 
 namespace {
@@ -22,90 +20,16 @@ namespace {
 using xt::ld;
 using xt::lquat;
 using xt::lvec3;
+using xt::nan_v, xt::random_unit_quat, xt::random_vec3, xt::record_glm_defect, xt::record_measured, xt::rel_mat_err,
+    xt::str, xt::type_name, xt::worst_case;
 
 template <class T>
 class Rigid : public ::testing::Test {};
 TYPED_TEST_SUITE(Rigid, xt::Scalars, xt::ScalarNames);
 
-// ---- local test helpers (kept here: tests/support has no committed equivalent yet) ----------
-
-/// Keeps the largest error seen (NaN counts as worst) and a description of its input.
-struct worst_case {
-    ld err = 0;
-    std::string where = "(no samples)";
-    bool have = false;
-    template <class F>
-    void add(ld e, F&& describe) {
-        if (!have || std::isnan(e) || (!std::isnan(err) && e > err)) {
-            err = e;
-            where = describe();
-            have = true;
-        }
-    }
-};
-
-/// Full-precision text of a printable value.
-template <class X>
-std::string str(const X& x) {
-    std::ostringstream os;
-    os << std::setprecision(std::numeric_limits<ld>::max_digits10) << x;
-    return os.str();
-}
-
-template <class T>
-const char* type_name() {
-    return std::is_same_v<T, float> ? "float" : "double";
-}
-
-/// Prints a measured worst case in eps and records it as a test property.
-[[maybe_unused]] inline void record_measured(const std::string& what, ld value_in_eps) {
-    std::printf("[measured] %s: %.3Lg eps\n", what.c_str(), value_in_eps);
-    ::testing::Test::RecordProperty("measured", what + ": " + str(static_cast<double>(value_in_eps)) + " eps");
-}
-
-/// Prints a measured GLM divergence (GLM 0.9.9.8) and records it as a test property.
-[[maybe_unused]] inline void record_glm_defect(const std::string& what, const std::string& observed) {
-    std::printf("[glm defect] %s: %s\n", what.c_str(), observed.c_str());
-    ::testing::Test::RecordProperty("glm_defect", what + ": " + observed);
-}
-
-/// Prints a policy difference from GLM and records it as a test property.
-[[maybe_unused]] inline void record_glm_policy(const std::string& what, const std::string& observed) {
-    std::printf("[glm policy] %s: %s\n", what.c_str(), observed.c_str());
-    ::testing::Test::RecordProperty("glm_policy", what + ": " + observed);
-}
-
-
-template <class T>
-T nan_v() {
-    return std::numeric_limits<T>::quiet_NaN();
-}
-
-template <class T>
-xform::quat<T> unit_q(xt::rng& r) {
-    return xt::from_ld<T>(r.unit_quat());
-}
-
-template <class T>
-xform::vec3<T> rvec(xt::rng& r, ld lo = -10, ld hi = 10) {
-    return {static_cast<T>(r.uniform(lo, hi)), static_cast<T>(r.uniform(lo, hi)), static_cast<T>(r.uniform(lo, hi))};
-}
-
 template <class T>
 xform::rigid<T> random_rigid(xt::rng& r) {
-    return {unit_q<T>(r), rvec<T>(r)};
-}
-
-/// max |a_ij - b_ij| / max(1, max |a_ij|).
-template <class T>
-ld rel_mat_err(const xform::mat4<T>& a, const xform::mat4<T>& b) {
-    ld e = 0, s = 1;
-    for (int c = 0; c < 4; ++c)
-        for (int k = 0; k < 4; ++k) {
-            e = std::fmax(e, std::fabs(static_cast<ld>(a[c][k]) - static_cast<ld>(b[c][k])));
-            s = std::fmax(s, std::fabs(static_cast<ld>(a[c][k])));
-        }
-    return e / s;
+    return {random_unit_quat<T>(r), random_vec3<T>(r)};
 }
 
 /// x -> q x q* + t in long double, from the rounded parts.
@@ -149,7 +73,7 @@ TYPED_TEST(Rigid, CompositionAppliesTheRightOperandFirst) {
     worst_case w;
     for (int i = 0; i < 500; ++i) {
         const xform::rigid<T> a = random_rigid<T>(r), b = random_rigid<T>(r);
-        const xform::vec3<T> p = rvec<T>(r);
+        const xform::vec3<T> p = random_vec3<T>(r);
         const lvec3 ref = ld_point(a, xt::from_ld<T>(ld_point(b, p)));
             const ld scale = xt::length(xt::to_ld(p)) + xt::length(xt::to_ld(a.translation)) + xt::length(xt::to_ld(b.translation));
         w.add(rel_vec_err(ref, (a * b) * p, scale) / xt::eps<T>(), [&] { return str(i); });
@@ -166,7 +90,7 @@ TYPED_TEST(Rigid, PointAndVectorTransformsAgainstLongDouble) {
     worst_case wp, wv;
     for (int i = 0; i < 1000; ++i) {
         const xform::rigid<T> a = random_rigid<T>(r);
-        const xform::vec3<T> p = rvec<T>(r);
+        const xform::vec3<T> p = random_vec3<T>(r);
         // R p + t can cancel: the error is relative to |p| + |t|, the size of the terms.
         const ld scale = xt::length(xt::to_ld(p)) + xt::length(xt::to_ld(a.translation));
         wp.add(rel_vec_err(ld_point(a, p), xform::transform_point(a, p), scale) / xt::eps<T>(), [&] { return str(i); });
@@ -199,7 +123,7 @@ TYPED_TEST(Rigid, MatchesGlmMatricesAndDualQuaternions) {
         // Composition and the point action agree with GLM's dual quaternions.
         const glm::tdualquat<T, glm::defaultp> da(gq(xform::to_glm(a.rotation)), gv(xform::to_glm(a.translation)));
         const glm::tdualquat<T, glm::defaultp> db(gq(xform::to_glm(b.rotation)), gv(xform::to_glm(b.translation)));
-        const xform::vec3<T> p = rvec<T>(r);
+        const xform::vec3<T> p = random_vec3<T>(r);
         EXPECT_TRUE(xform::approx_equal((a * b) * p, xform::from_glm((da * db) * xform::to_glm(p)), 64));
         EXPECT_TRUE(xform::approx_equal(a * p, xform::from_glm(da * xform::to_glm(p)), 32));
     }
@@ -214,7 +138,7 @@ TYPED_TEST(Rigid, InverseUndoesTheTransform) {
         const xform::rigid<T> e = a * xform::inverse(a);
         EXPECT_TRUE(xform::approx_equal(e, xform::rigid<T>::identity(), 64)) << e.rotation << e.translation;
         EXPECT_TRUE(xform::approx_equal(xform::inverse(a) * a, xform::rigid<T>::identity(), 64));
-        const xform::vec3<T> p = rvec<T>(r);
+        const xform::vec3<T> p = random_vec3<T>(r);
         const ld scale = xt::length(xt::to_ld(p)) + xt::length(xt::to_ld(a.translation));
         w.add(rel_vec_err(xt::to_ld(p), xform::inverse(a) * (a * p), scale) / xt::eps<T>(), [&] { return str(i); });
         EXPECT_TRUE(xform::approx_equal(xform::to_mat4(xform::inverse(a)), xform::rigid_inverse(xform::to_mat4(a)), 32));

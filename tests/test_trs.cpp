@@ -3,9 +3,7 @@
 // against long double references and GLM (translate * mat4_cast * scale, inverse, decompose).
 #include <cmath>
 #include <cstdio>
-#include <iomanip>
 #include <limits>
-#include <sstream>
 #include <string>
 #include <type_traits>
 
@@ -14,6 +12,7 @@
 #include <glm/gtx/matrix_decompose.hpp>
 #include <xform/trs.hpp>
 
+#include "core_support.hpp"
 #include "xform_test.hpp"
 
 namespace {
@@ -21,74 +20,12 @@ namespace {
 using xt::ld;
 using xt::lquat;
 using xt::lvec3;
+using xt::nan_v, xt::random_unit_quat, xt::random_vec3, xt::record_measured, xt::rel_mat_err, xt::str, xt::type_name,
+    xt::worst_case;
 
 template <class T>
 class Trs : public ::testing::Test {};
 TYPED_TEST_SUITE(Trs, xt::Scalars, xt::ScalarNames);
-
-// ---- local test helpers (kept here: tests/support has no committed equivalent yet) ----------
-
-/// Keeps the largest error seen (NaN counts as worst) and a description of its input.
-struct worst_case {
-    ld err = 0;
-    std::string where = "(no samples)";
-    bool have = false;
-    template <class F>
-    void add(ld e, F&& describe) {
-        if (!have || std::isnan(e) || (!std::isnan(err) && e > err)) {
-            err = e;
-            where = describe();
-            have = true;
-        }
-    }
-};
-
-/// Full-precision text of a printable value.
-template <class X>
-std::string str(const X& x) {
-    std::ostringstream os;
-    os << std::setprecision(std::numeric_limits<ld>::max_digits10) << x;
-    return os.str();
-}
-
-template <class T>
-const char* type_name() {
-    return std::is_same_v<T, float> ? "float" : "double";
-}
-
-/// Prints a measured worst case in eps and records it as a test property.
-[[maybe_unused]] inline void record_measured(const std::string& what, ld value_in_eps) {
-    std::printf("[measured] %s: %.3Lg eps\n", what.c_str(), value_in_eps);
-    ::testing::Test::RecordProperty("measured", what + ": " + str(static_cast<double>(value_in_eps)) + " eps");
-}
-
-/// Prints a measured GLM divergence (GLM 0.9.9.8) and records it as a test property.
-[[maybe_unused]] inline void record_glm_defect(const std::string& what, const std::string& observed) {
-    std::printf("[glm defect] %s: %s\n", what.c_str(), observed.c_str());
-    ::testing::Test::RecordProperty("glm_defect", what + ": " + observed);
-}
-
-/// Prints a policy difference from GLM and records it as a test property.
-[[maybe_unused]] inline void record_glm_policy(const std::string& what, const std::string& observed) {
-    std::printf("[glm policy] %s: %s\n", what.c_str(), observed.c_str());
-    ::testing::Test::RecordProperty("glm_policy", what + ": " + observed);
-}
-
-
-template <class T>
-T nan_v() {
-    return std::numeric_limits<T>::quiet_NaN();
-}
-
-template <class T>
-xform::quat<T> unit_q(xt::rng& r) {
-    return xt::from_ld<T>(r.unit_quat());
-}
-
-template <class T>
-xform::vec3<T> rvec(xt::rng& r, ld lo = -10, ld hi = 10) {
-    return {static_cast<T>(r.uniform(lo, hi)), static_cast<T>(r.uniform(lo, hi)), static_cast<T>(r.uniform(lo, hi))};
-}
 
 /// Positive scales of magnitude 10^[-1, 1).
 template <class T>
@@ -99,21 +36,9 @@ xform::vec3<T> rscale(xt::rng& r) {
 
 template <class T>
 xform::trs<T> random_trs(xt::rng& r) {
-    xform::quat<T> q = unit_q<T>(r);
+    xform::quat<T> q = random_unit_quat<T>(r);
     if (q.w < T(0)) q = -q;
-    return {rvec<T>(r), q, rscale<T>(r)};
-}
-
-/// max |a_ij - b_ij| / max(1, max |a_ij|).
-template <class T>
-ld rel_mat_err(const xform::mat4<T>& a, const xform::mat4<T>& b) {
-    ld e = 0, s = 1;
-    for (int c = 0; c < 4; ++c)
-        for (int k = 0; k < 4; ++k) {
-            e = std::fmax(e, std::fabs(static_cast<ld>(a[c][k]) - static_cast<ld>(b[c][k])));
-            s = std::fmax(s, std::fabs(static_cast<ld>(a[c][k])));
-        }
-    return e / s;
+    return {random_vec3<T>(r), q, rscale<T>(r)};
 }
 
 /// t + R (s (*) p) in long double, from the rounded parts.
@@ -178,14 +103,14 @@ TYPED_TEST(Trs, PointsVectorsAndNormals) {
     for (int i = 0; i < 500; ++i) {
         const xform::trs<T> a = random_trs<T>(r);
         const xform::mat4<T> m = xform::to_mat4(a);
-        const xform::vec3<T> p = rvec<T>(r);
+        const xform::vec3<T> p = random_vec3<T>(r);
         const ld scale = xt::length(xt::to_ld(p)) * static_cast<ld>(xform::max_abs(a.scale)) + xt::length(xt::to_ld(a.translation));
         wp.add(xt::max_abs_diff(ld_point(a, p), xform::transform_point(a, p)) / std::fmax(1, scale) / xt::eps<T>(), [&] { return str(i); });
         EXPECT_TRUE(xform::approx_equal(xform::transform_point(a, p), xform::transform_point(m, p), 64));
         EXPECT_TRUE(xform::approx_equal(xform::transform_vector(a, p), xform::transform_vector(m, p), 64));
         // Normals stay perpendicular to transformed tangents.
-        const xform::vec3<T> n = xform::normalize(rvec<T>(r));
-        const xform::vec3<T> tangent = xform::cross(n, rvec<T>(r));
+        const xform::vec3<T> n = xform::normalize(random_vec3<T>(r));
+        const xform::vec3<T> tangent = xform::cross(n, random_vec3<T>(r));
         const xform::vec3<T> nt = xform::normalize(xform::transform_normal(a, n));
         const xform::vec3<T> tt = xform::normalize(xform::transform_vector(a, tangent));
         EXPECT_LE(std::fabs(xform::dot(nt, tt)), 256 * std::numeric_limits<T>::epsilon());
@@ -268,7 +193,7 @@ TYPED_TEST(Trs, InverseMat4IsExactForAnyScale) {
         const xform::trs<T> a = random_trs<T>(r);
         const xform::mat4<T> inv = xform::inverse_mat4(a);
         EXPECT_EQ(inv.row(3), xform::vec4<T>(0, 0, 0, 1));
-        const xform::vec3<T> p = rvec<T>(r);
+        const xform::vec3<T> p = random_vec3<T>(r);
         const xform::vec3<T> back = xform::transform_point(inv, xform::transform_point(a, p));
         const ld scale = xt::length(xt::to_ld(p)) + xt::length(xt::to_ld(a.translation)) / static_cast<ld>(std::fmin(a.scale.x, std::fmin(a.scale.y, a.scale.z)));
         w.add(xt::max_abs_diff(xt::to_ld(p), back) / std::fmax(1, scale) / xt::eps<T>(), [&] { return str(i); });
@@ -292,7 +217,7 @@ TYPED_TEST(Trs, TryInverseExistsForUniformOrAlignedScale) {
         ASSERT_TRUE(b.has_value());
         EXPECT_EQ(b->scale, xform::vec3<T>(T(1) / a.scale.x));
         EXPECT_TRUE(xform::approx_equal(xform::to_mat4(*b), xform::inverse_mat4(a), 32));
-        const xform::vec3<T> p = rvec<T>(r);
+        const xform::vec3<T> p = random_vec3<T>(r);
         const ld scale = xt::length(xt::to_ld(p)) + xt::length(xt::to_ld(a.translation)) / static_cast<ld>(a.scale.x);
         EXPECT_LE(xt::max_abs_diff(xt::to_ld(p), xform::transform_point(*b, xform::transform_point(a, p))) / scale / xt::eps<T>(), 16);
         // Non-uniform scale under a generic rotation: the inverse is sheared.
@@ -324,7 +249,7 @@ TYPED_TEST(Trs, ComposeIsTheMatrixProduct) {
         const xform::trs<T> a = random_trs<T>(r), b = random_trs<T>(r);
         const xform::mat4<T> m = xform::compose(a, b);
         EXPECT_TRUE(xform::approx_equal(m, xform::from_glm(glm_trs(a) * glm_trs(b)), 32));
-        const xform::vec3<T> p = rvec<T>(r);
+        const xform::vec3<T> p = random_vec3<T>(r);
         EXPECT_TRUE(xform::approx_equal(xform::transform_point(m, p), xform::transform_point(a, xform::transform_point(b, p)), 128));
     }
 }

@@ -1,8 +1,11 @@
-// Test support for the core types (vec, mat, quat, angle): long double references of any
-// size, seeded random values of the xform types, worst-case tracking, GLM helpers.
+// Test support for the core types (vec, mat, quat, angle) and the transform tests built on them
+// (affine, decompose, interpolate, rigid, trs): long double references of any size, seeded
+// random values of the xform types, worst-case tracking, the [measured] / [glm defect] /
+// [glm policy] records, GLM helpers.
 //
-// Everything here builds on reference.hpp (long double, eps units) and generators.hpp (the
-// seeded rng); it adds what the core-type tests need beyond 3-vectors and 3x3 matrices.
+// Everything here builds on reference.hpp (long double, eps units, nan_v, vec_t and mat_t) and
+// generators.hpp (the seeded rng, type_name, ScalarNames); it adds what the core-type tests need
+// beyond 3-vectors and 3x3 matrices.
 #ifndef XFORM_TEST_CORE_SUPPORT_HPP
 #define XFORM_TEST_CORE_SUPPORT_HPP
 
@@ -34,41 +37,7 @@
 
 namespace xt {
 
-// ---- the xform type of a given size ---------------------------------------------------------
-
-template <class T, int N>
-struct vec_of;
-template <class T>
-struct vec_of<T, 2> {
-    using type = xform::vec2<T>;
-};
-template <class T>
-struct vec_of<T, 3> {
-    using type = xform::vec3<T>;
-};
-template <class T>
-struct vec_of<T, 4> {
-    using type = xform::vec4<T>;
-};
-template <class T, int N>
-using vec_t = typename vec_of<T, N>::type;
-
-template <class T, int N>
-struct mat_of;
-template <class T>
-struct mat_of<T, 2> {
-    using type = xform::mat2<T>;
-};
-template <class T>
-struct mat_of<T, 3> {
-    using type = xform::mat3<T>;
-};
-template <class T>
-struct mat_of<T, 4> {
-    using type = xform::mat4<T>;
-};
-template <class T, int N>
-using mat_t = typename mat_of<T, N>::type;
+// ---- one test body for every size (vec_t, mat_t: reference.hpp) -----------------------------
 
 /// Calls f(std::integral_constant<int, N>{}) for N = 2, 3, 4: one test body for every size.
 template <class F>
@@ -136,6 +105,12 @@ V random_vec(rng& r, ld lo = -1, ld hi = 1) {
     V v;
     for (int i = 0; i < V::size; ++i) v[i] = static_cast<T>(r.uniform(lo, hi));
     return v;
+}
+/// A 3-vector with components uniform in [lo, hi), rounded to T; by default [-10, 10), the
+/// size of the points and translations of the transform tests.
+template <class T>
+xform::vec3<T> random_vec3(rng& r, ld lo = -10, ld hi = 10) {
+    return random_vec<xform::vec3<T>>(r, lo, hi);
 }
 /// A vector with components of random sign and magnitude 10^u, u uniform in [lo_exp, hi_exp).
 template <class V>
@@ -224,29 +199,25 @@ inline void record_glm_defect(const std::string& what, const std::string& observ
     std::printf("[glm defect] %s: %s\n", what.c_str(), observed.c_str());
     ::testing::Test::RecordProperty("glm_defect", what + ": " + observed);
 }
-/// Prints a measured worst case, e.g. "[measured] dot float: 0.75 eps".
+/// Prints a policy difference from GLM (not a defect: a documented choice) and records it as a
+/// test property.
+inline void record_glm_policy(const std::string& what, const std::string& observed) {
+    std::printf("[glm policy] %s: %s\n", what.c_str(), observed.c_str());
+    ::testing::Test::RecordProperty("glm_policy", what + ": " + observed);
+}
+/// Prints a measured worst case, e.g. "[measured] dot float: 0.75 eps", and records it as a
+/// test property.
 inline void record_measured(const std::string& what, ld value_in_eps) {
     std::printf("[measured] %s: %.3Lg eps\n", what.c_str(), value_in_eps);
+    ::testing::Test::RecordProperty("measured", what + ": " + str(static_cast<double>(value_in_eps)) + " eps");
 }
 
-template <class T>
-const char* type_name() {
-    return std::is_same_v<T, float> ? "float" : "double";
-}
-
-/// Names typed-test instantiations "float" and "double" (ctest: `VecDot/float.MatchesGlm`).
-struct scalar_names {
-    template <class T>
-    static std::string GetName(int) {
-        return type_name<T>();
-    }
-};
-
-/// Declares a fixture typed over float and double: `XT_TYPED_SUITE(VecDot);`.
+/// Declares a fixture typed over float and double, instantiations named by xt::ScalarNames
+/// (ctest: `VecDot/float.MatchesGlm`): `XT_TYPED_SUITE(VecDot);`.
 #define XT_TYPED_SUITE(Suite)                                                                      \
     template <class T>                                                                             \
     class Suite : public ::testing::Test {};                                                       \
-    TYPED_TEST_SUITE(Suite, ::xt::Scalars, ::xt::scalar_names)
+    TYPED_TEST_SUITE(Suite, ::xt::Scalars, ::xt::ScalarNames)
 
 /// sqrt(sum a_i^2) in long double: no scaling needed, long double's range covers the squares
 /// of every float and double.
@@ -263,6 +234,28 @@ ld rel_err_eps(T x, ld ref) {
     const ld d = std::fabs(static_cast<ld>(x) - ref);
     if (ref == 0) return d == 0 ? 0 : std::numeric_limits<ld>::infinity();
     return d / (eps<T>() * std::fabs(ref));
+}
+
+/// max_ij |a_ij - b_ij| / max(1, max_ij |a_ij|): the error in approx_equal's metric.
+template <class T>
+ld rel_mat_err(const xform::mat4<T>& a, const xform::mat4<T>& b) {
+    ld e = 0, s = 1;
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) {
+            e = std::fmax(e, std::fabs(static_cast<ld>(a[c][r]) - static_cast<ld>(b[c][r])));
+            s = std::fmax(s, std::fabs(static_cast<ld>(a[c][r])));
+        }
+    return e / s;
+}
+
+/// Whether any component is NaN.
+template <class T>
+bool any_nan(const xform::vec3<T>& v) {
+    return std::isnan(v.x) || std::isnan(v.y) || std::isnan(v.z);
+}
+template <class T>
+bool any_nan(const xform::quat<T>& q) {
+    return std::isnan(q.x) || std::isnan(q.y) || std::isnan(q.z) || std::isnan(q.w);
 }
 
 // ---- GLM helpers -------------------------------------------------------------------------------
@@ -326,15 +319,6 @@ std::pair<ld, ld> ld_product_element(const lcolumns<N>& a, const lcolumns<N>& b,
         s += std::fabs(p);
     }
     return {v, s};
-}
-
-template <class T>
-T nan_v() {
-    return std::numeric_limits<T>::quiet_NaN();
-}
-template <class T>
-T inf_v() {
-    return std::numeric_limits<T>::infinity();
 }
 
 } // namespace xt

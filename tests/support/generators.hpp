@@ -13,6 +13,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -111,12 +112,18 @@ std::vector<lvec3> axis_regimes(rng& r, int n) {
 
 using Scalars = ::testing::Types<float, double>;
 
+/// "float" or "double", for test names and measurement labels.
+template <class T>
+const char* type_name() {
+    return std::is_same_v<T, float> ? "float" : "double";
+}
+
 /// Names typed-test instantiations "float" and "double" (`Rotation/float.ToMat3...`); also
 /// gives TYPED_TEST_SUITE its third argument, which clang in C++17 -Wpedantic requires.
 struct ScalarNames {
     template <class T>
     static std::string GetName(int) {
-        return sizeof(T) == sizeof(float) ? "float" : "double";
+        return type_name<T>();
     }
 };
 

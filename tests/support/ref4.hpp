@@ -261,24 +261,10 @@ inline lmat3 linear_block(const lmat4& m) {
     return r;
 }
 
+/// A long double matrix rounded to xform's mat<N> of T (mat_t: reference.hpp).
 template <class T, int N>
-struct xmat_of;
-template <class T>
-struct xmat_of<T, 2> {
-    using type = xform::mat2<T>;
-};
-template <class T>
-struct xmat_of<T, 3> {
-    using type = xform::mat3<T>;
-};
-template <class T>
-struct xmat_of<T, 4> {
-    using type = xform::mat4<T>;
-};
-/// A long double matrix rounded to xform's mat<N> of T.
-template <class T, int N>
-typename xmat_of<T, N>::type from_lmatn(const lmatn<N>& m) {
-    typename xmat_of<T, N>::type r;
+mat_t<T, N> from_lmatn(const lmatn<N>& m) {
+    mat_t<T, N> r;
     for (int j = 0; j < N; ++j)
         for (int i = 0; i < N; ++i) r[j][i] = static_cast<T>(m.at(i, j));
     return r;

@@ -22,6 +22,51 @@ template <class T>
 constexpr ld eps() {
     return static_cast<ld>(std::numeric_limits<T>::epsilon());
 }
+/// A quiet NaN and infinity of T, for the edge-case inputs.
+template <class T>
+T nan_v() {
+    return std::numeric_limits<T>::quiet_NaN();
+}
+template <class T>
+T inf_v() {
+    return std::numeric_limits<T>::infinity();
+}
+
+// ---- the xform type of a given size ---------------------------------------------------------
+
+template <class T, int N>
+struct vec_of;
+template <class T>
+struct vec_of<T, 2> {
+    using type = xform::vec2<T>;
+};
+template <class T>
+struct vec_of<T, 3> {
+    using type = xform::vec3<T>;
+};
+template <class T>
+struct vec_of<T, 4> {
+    using type = xform::vec4<T>;
+};
+template <class T, int N>
+using vec_t = typename vec_of<T, N>::type;
+
+template <class T, int N>
+struct mat_of;
+template <class T>
+struct mat_of<T, 2> {
+    using type = xform::mat2<T>;
+};
+template <class T>
+struct mat_of<T, 3> {
+    using type = xform::mat3<T>;
+};
+template <class T>
+struct mat_of<T, 4> {
+    using type = xform::mat4<T>;
+};
+template <class T, int N>
+using mat_t = typename mat_of<T, N>::type;
 
 // ---- long double vectors, matrices and quaternions -----------------------------------------
 
