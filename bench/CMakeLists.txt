@@ -35,13 +35,28 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/include/xform/rotation.hpp)
     set(_xform_bench_has_rotation 1)
 endif()
 
+set(_xform_bench_has_transforms 0)
+if(EXISTS ${PROJECT_SOURCE_DIR}/include/xform/inverse.hpp AND EXISTS ${PROJECT_SOURCE_DIR}/include/xform/affine.hpp)
+    list(APPEND _xform_bench_sources bench_transforms.cpp)
+    set(_xform_bench_has_transforms 1)
+endif()
+set(_xform_bench_has_euler 0)
+if(EXISTS ${PROJECT_SOURCE_DIR}/include/xform/euler.hpp)
+    list(APPEND _xform_bench_sources bench_euler.cpp)
+    set(_xform_bench_has_euler 1)
+endif()
+
+# GLM_ENABLE_EXPERIMENTAL (for gtx/euler_angles.hpp: eulerAngleX/Y/Z/XYZ, extractEulerAngleXYZ)
+# in every binary and translation unit alike; it enables headers and changes no type.
 function(xform_add_benchmark name impl)
     add_executable(${name} ${_xform_bench_sources})
     target_link_libraries(${name} PRIVATE xform::xform glm::glm benchmark::benchmark xform_warnings)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
     target_compile_options(${name} PRIVATE ${_xform_bench_opts})
-    target_compile_definitions(${name} PRIVATE XFORM_BENCH_IMPL_${impl}=1
-                               XFORM_BENCH_HAS_ROTATION=${_xform_bench_has_rotation})
+    target_compile_definitions(${name} PRIVATE XFORM_BENCH_IMPL_${impl}=1 GLM_ENABLE_EXPERIMENTAL
+                               XFORM_BENCH_HAS_ROTATION=${_xform_bench_has_rotation}
+                               XFORM_BENCH_HAS_TRANSFORMS=${_xform_bench_has_transforms}
+                               XFORM_BENCH_HAS_EULER=${_xform_bench_has_euler})
 endfunction()
 
 xform_add_benchmark(bench_xform XFORM)

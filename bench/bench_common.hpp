@@ -8,7 +8,8 @@
 //    one stream per op), rounded to float plain structs, then converted to each library's types.
 //  * Each op has a pool of pool_blocks() (default 64) blocks of kBlock = 1024 items: 65536
 //    inputs. Before each pass of the timed loop the next block is copied (untimed) into a
-//    working buffer, so the timed code always reads cache-hot inputs but never sees the same
+//    working buffer (64-byte aligned, as are the outputs: see cache_aligned_allocator), so the
+//    timed code always reads cache-hot inputs but never sees the same
 //    1024 items twice within 64 passes. The branch predictor cannot learn them: measured here, a
 //    pool of ~7000 items that repeats is still learned (xform's mat3 -> quat: 6.8 ns per item
 //    instead of 23), and the times level off from ~50000 items on.
@@ -33,6 +34,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <new>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -74,6 +76,12 @@ struct q4 { float x, y, z, w; };        // x, y, z, w (vector part, then scalar)
 struct m3 { float c[3][3]; };           // c[column][row]
 struct m4 { float c[4][4]; };           // c[column][row]
 struct rv3 { float x, y, z; };          // a rotation vector: axis * angle (radians)
+struct ang { float a; };                // an angle (radians)
+struct e3 { float a, b, c; };           // Euler angles (first, second, third) in sequence order
+/// A rotation matrix handed to each library's Euler extraction in the type that function takes:
+/// xform's euler_from_mat3 a mat3, GLM's extractEulerAngle* a mat4 (the rotation, with last row
+/// and column (0, 0, 0, 1)). The same values either way.
+struct rot3 { m3 m; };
 
 // ---- generator ------------------------------------------------------------------------------
 
@@ -170,6 +178,77 @@ inline m4 gen_rigid_mat4(rng& r) noexcept {
     m.c[3][3] = 1.0f;
     return m;
 }
+/// A random affine transform [L t; 0 1] with L = R * diag(s) * U: R a uniform rotation, s in
+/// (0.5, 2)^3, U unit upper triangular with shear factors in (-0.5, 0.5) (so L is any
+/// orientation-preserving linear map of bounded condition), t in (-1, 1)^3. Computed in double.
+inline m4 gen_affine_mat4(rng& r) noexcept {
+    double R[3][3];
+    rotation_matrix_d(gen_unit_quat_d(r, false), R);
+    const double s[3] = {r.uniform(0.5, 2.0), r.uniform(0.5, 2.0), r.uniform(0.5, 2.0)};
+    double U[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};  // U[c][r]
+    U[1][0] = r.uniform(-0.5, 0.5);
+    U[2][0] = r.uniform(-0.5, 0.5);
+    U[2][1] = r.uniform(-0.5, 0.5);
+    m4 m{};
+    for (int c = 0; c < 3; ++c) {
+        for (int k = 0; k < 3; ++k) {
+            double v = 0;  // (R diag(s) U)[k][c] = sum_j R[k][j] s_j U[j][c]
+            for (int j = 0; j < 3; ++j) v += R[j][k] * s[j] * U[c][j];
+            m.c[c][k] = f(v);
+        }
+        m.c[c][3] = 0.0f;
+    }
+    for (int k = 0; k < 3; ++k) m.c[3][k] = f(r.uniform(-1, 1));
+    m.c[3][3] = 1.0f;
+    return m;
+}
+/// A random general (dense, projective) 4x4: entries uniform in (-1, 1), rejected unless
+/// |det| >= 0.1 times the product of the column norms (Hadamard ratio; about 70% pass), so the
+/// inverse is well conditioned and the implementations' results agree to rounding.
+inline m4 gen_general_mat4(rng& r) noexcept {
+    for (;;) {
+        double a[4][4];
+        for (auto& col : a)
+            for (double& v : col) v = r.uniform(-1, 1);
+        // determinant by Gaussian elimination with partial pivoting (on a copy)
+        double g[4][4];
+        std::memcpy(g, a, sizeof g);
+        double det = 1;
+        for (int k = 0; k < 4; ++k) {
+            int p = k;
+            for (int i = k + 1; i < 4; ++i)
+                if (std::fabs(g[i][k]) > std::fabs(g[p][k])) p = i;
+            if (p != k) {
+                for (int j = 0; j < 4; ++j) std::swap(g[k][j], g[p][j]);
+                det = -det;
+            }
+            det *= g[k][k];
+            if (g[k][k] == 0) break;
+            for (int i = k + 1; i < 4; ++i) {
+                const double fct = g[i][k] / g[k][k];
+                for (int j = k; j < 4; ++j) g[i][j] -= fct * g[k][j];
+            }
+        }
+        double norms = 1;
+        for (const auto& col : a) norms *= std::sqrt(col[0] * col[0] + col[1] * col[1] + col[2] * col[2] + col[3] * col[3]);
+        if (!(std::fabs(det) >= 0.1 * norms)) continue;
+        m4 m{};
+        for (int c = 0; c < 4; ++c)
+            for (int k = 0; k < 4; ++k) m.c[c][k] = f(a[c][k]);
+        return m;
+    }
+}
+/// An angle uniform in (-pi, pi).
+inline ang gen_angle(rng& r) noexcept { return {f(r.uniform(-3.141592653589793, 3.141592653589793))}; }
+/// Tait-Bryan angles in their canonical ranges: first and third uniform in (-pi, pi), middle
+/// uniform in (-pi/2, pi/2).
+inline e3 gen_tait_bryan(rng& r) noexcept {
+    const double pi = 3.141592653589793;
+    const double a = r.uniform(-pi, pi), b = r.uniform(-pi / 2, pi / 2), c = r.uniform(-pi, pi);
+    return {f(a), f(b), f(c)};
+}
+/// A random rotation matrix (as gen_rotation_mat3) for the Euler extractions.
+inline rot3 gen_rotation_for_euler(rng& r) noexcept { return {gen_rotation_mat3(r)}; }
 /// A random rotation vector: uniform direction, angle uniform in (0, pi).
 inline v3 gen_rotvec(rng& r) noexcept {
     for (;;) {
@@ -186,7 +265,8 @@ inline v3 gen_rotvec(rng& r) noexcept {
 /// A checksum of outputs: sum of (k + 1) * component k over every item (in double), and the
 /// same sum of absolute values (its scale, for a relative comparison between implementations).
 /// Quaternion results of conversions are compared as rotations (sign-free): through their
-/// rotation matrix; rotation vectors likewise (so r and r - 2 pi r/|r| agree).
+/// rotation matrix; rotation vectors likewise (so r and r - 2 pi r/|r| agree), and Euler angles
+/// (so two triples of one rotation agree).
 struct checksum {
     double sum = 0, scale = 0;
     bool finite = true;
@@ -244,6 +324,37 @@ inline void check_add(checksum& c, const rv3& r) noexcept {
     c.add_d(&R[0][0], 9);
 }
 
+/// Euler angles compared as the rotation they stand for (in double), intrinsic x-y-z
+/// Rx(a) Ry(b) Rz(c) or extrinsic x-y-z Rz(c) Ry(b) Rx(a): two triples of the same rotation agree
+/// (a first or third angle of pi against -pi, another split of the angle at gimbal lock).
+struct euler_xyz_rot {
+    e3 e;
+    bool extrinsic;
+};
+inline void check_add(checksum& c, const euler_xyz_rot& r) noexcept {
+    if (!(std::isfinite(r.e.a) && std::isfinite(r.e.b) && std::isfinite(r.e.c))) {
+        c.finite = false;
+        return;
+    }
+    // unit quaternions of the three axis rotations, multiplied in double
+    auto axis_q = [](int axis, double t) {
+        dq q{0, 0, 0, std::cos(0.5 * t)};
+        const double s = std::sin(0.5 * t);
+        (axis == 0 ? q.x : axis == 1 ? q.y : q.z) = s;
+        return q;
+    };
+    auto mul = [](const dq& p, const dq& q) {
+        return dq{p.w * q.x + p.x * q.w + p.y * q.z - p.z * q.y, p.w * q.y - p.x * q.z + p.y * q.w + p.z * q.x,
+                  p.w * q.z + p.x * q.y - p.y * q.x + p.z * q.w, p.w * q.w - p.x * q.x - p.y * q.y - p.z * q.z};
+    };
+    const dq qa = axis_q(0, static_cast<double>(r.e.a)), qb = axis_q(1, static_cast<double>(r.e.b)),
+             qc = axis_q(2, static_cast<double>(r.e.c));
+    const dq q = r.extrinsic ? mul(mul(qc, qb), qa) : mul(mul(qa, qb), qc);
+    double R[3][3];
+    rotation_matrix_d(q, R);
+    c.add_d(&R[0][0], 9);
+}
+
 // ---- timed loops: one noinline function per op and shape --------------------------------
 //
 // The trip count is a run-time value (see opaque()), as in user code over arrays: the compiler
@@ -285,6 +396,41 @@ inline void clear_avx_upper() noexcept {
 std::size_t& pool_blocks() noexcept;
 /// The cost of one clock read, subtracted from each timed pass (measured at startup).
 double timer_overhead_s() noexcept;
+
+/// Bytes past a 64-byte boundary at which every working buffer starts (default 0;
+/// --buffer_offset=N, N = 0, 16, 32 or 48): 16 to 48 give the alignments malloc returns.
+std::size_t& buffer_offset() noexcept;
+
+/// The allocator of the working buffers (what the timed loop reads and writes): each starts
+/// buffer_offset() bytes past a 64-byte cache line boundary, the same in every run. Without it
+/// the buffers' alignment is whatever malloc returns (16 bytes, at an offset in the cache line
+/// that changes from one run to the next), and code with 64-byte (zmm) loads and stores changes
+/// speed with it: xform's mat4 * mat4 took 1.1 ns per product with aligned buffers and 1.6 to
+/// 2.7 ns in runs of the same binary with malloc's (zmm loads and stores of a mat4 split across
+/// two cache lines).
+template <class T>
+struct cache_aligned_allocator {
+    using value_type = T;
+    static constexpr std::size_t kAlign = 64;
+    cache_aligned_allocator() noexcept = default;
+    template <class U>
+    cache_aligned_allocator(const cache_aligned_allocator<U>&) noexcept {}
+    T* allocate(std::size_t n) {
+        const std::size_t off = buffer_offset();
+        char* base = static_cast<char*>(::operator new(n * sizeof(T) + kAlign, std::align_val_t(kAlign)));
+        return reinterpret_cast<T*>(base + off);
+    }
+    void deallocate(T* p, std::size_t) noexcept {
+        ::operator delete(reinterpret_cast<char*>(p) - buffer_offset(), std::align_val_t(kAlign));
+    }
+    template <class U>
+    bool operator==(const cache_aligned_allocator<U>&) const noexcept { return true; }
+    template <class U>
+    bool operator!=(const cache_aligned_allocator<U>&) const noexcept { return false; }
+};
+/// A working buffer of the timed loop: cache-line aligned (see cache_aligned_allocator).
+template <class T>
+using work_vector = std::vector<T, cache_aligned_allocator<T>>;
 
 template <class T>
 void poison(T* p, std::size_t n) noexcept {
@@ -377,6 +523,13 @@ struct as_rotation {
     rotq4 operator()(const q4& q) const noexcept { return {q}; }
     rv3 operator()(const v3& v) const noexcept { return {v.x, v.y, v.z}; }
 };
+/// Euler angles x-y-z (intrinsic, or extrinsic), as the rotation they stand for. Takes the
+/// angles as e3 (xform's euler_angles) or as v3 (GLM returns them in a vec3, in sequence order).
+struct as_euler_xyz_rotation {
+    bool extrinsic;
+    euler_xyz_rot operator()(const e3& e) const noexcept { return {e, extrinsic}; }
+    euler_xyz_rot operator()(const v3& v) const noexcept { return {{v.x, v.y, v.z}, extrinsic}; }
+};
 
 template <class O, class ToPod, class Wrap>
 checksum check_outputs(const O* o, std::size_t n, ToPod to_pod, Wrap wrap) {
@@ -408,9 +561,9 @@ void run_map2(benchmark::State& st, const char* op, GA ga, GB gb, F fn, ToImpl t
     const auto& a = std::get<0>(pool);
     const auto& b = std::get<1>(pool);
     const checksum& all = std::get<2>(pool);
-    std::vector<A> wa(a.begin(), a.begin() + kBlock);
-    std::vector<B> wb(b.begin(), b.begin() + kBlock);
-    std::vector<O> wo(kBlock);
+    work_vector<A> wa(a.begin(), a.begin() + kBlock);
+    work_vector<B> wb(b.begin(), b.begin() + kBlock);
+    work_vector<O> wo(kBlock);
     const pass_stats passes = timed_passes(
         st, nb,
         [&](std::size_t k) {
@@ -439,8 +592,8 @@ void run_map1(benchmark::State& st, const char* op, GA ga, F fn, ToImpl to_impl,
     }();
     const auto& a = pool.first;
     const checksum& all = pool.second;
-    std::vector<A> wa(a.begin(), a.begin() + kBlock);
-    std::vector<O> wo(kBlock);
+    work_vector<A> wa(a.begin(), a.begin() + kBlock);
+    work_vector<O> wo(kBlock);
     const pass_stats passes = timed_passes(
         st, nb,
         [&](std::size_t k) {
@@ -473,8 +626,8 @@ void run_map_fixed(benchmark::State& st, const char* op, GM gm, GA ga, F fn, ToI
     const auto& a = std::get<1>(pool);
     const checksum& all = std::get<2>(pool);
     M wm = m[0];
-    std::vector<A> wa(a.begin(), a.begin() + kBlock);
-    std::vector<O> wo(kBlock);
+    work_vector<A> wa(a.begin(), a.begin() + kBlock);
+    work_vector<O> wo(kBlock);
     const pass_stats passes = timed_passes(
         st, nb,
         [&](std::size_t k) {
@@ -502,7 +655,7 @@ void run_chain(benchmark::State& st, const char* op, GA ga, Acc init, F fn, ToIm
     }();
     const auto& a = pool.first;
     const checksum& all = pool.second;
-    std::vector<A> wa(a.begin(), a.begin() + kBlock);
+    work_vector<A> wa(a.begin(), a.begin() + kBlock);
     Acc wo = init;
     const pass_stats passes = timed_passes(
         st, nb,
@@ -527,6 +680,8 @@ benchmark::internal::Benchmark* add(const std::string& op, const char* impl, Fn&
 /// Registration, one function per source file (called from main in this order).
 void register_core();
 void register_rotation();
+void register_transforms();
+void register_euler();
 /// Context printed with the results (compiler, flags, CPU, implementation, seed...).
 void add_context();
 

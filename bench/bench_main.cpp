@@ -1,7 +1,9 @@
 // xform benchmarks: main. Adds the context (compiler, flags, CPU, implementation, seed) to the
 // output, registers the benchmarks of every source file in a fixed order, and runs them.
-// Own flag: --pool_blocks=N sets the blocks of 1024 items in each op's input pool (default 64;
-// --pool_blocks=1 repeats the same 1024 items and shows what the branch predictor learns).
+// Own flags: --pool_blocks=N sets the blocks of 1024 items in each op's input pool (default 64;
+// --pool_blocks=1 repeats the same 1024 items and shows what the branch predictor learns);
+// --buffer_offset=N starts every working buffer N bytes (0, 16, 32, 48; default 0) past a
+// 64-byte boundary (16-48: the alignments malloc gives an array of mat4).
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -18,6 +20,11 @@ namespace bench {
 std::size_t& pool_blocks() noexcept {
     static std::size_t blocks = 64;
     return blocks;
+}
+
+std::size_t& buffer_offset() noexcept {
+    static std::size_t offset = 0;
+    return offset;
 }
 
 namespace {
@@ -90,6 +97,7 @@ void add_context() {
     benchmark::AddCustomContext("seed", std::to_string(kSeed));
     benchmark::AddCustomContext("block_items", std::to_string(kBlock));
     benchmark::AddCustomContext("pool_items", std::to_string(pool_blocks() * kBlock));
+    benchmark::AddCustomContext("buffer_offset", std::to_string(buffer_offset()));
     char overhead[32];
     std::snprintf(overhead, sizeof overhead, "%.1f", timer_overhead_s() * 1e9);
     benchmark::AddCustomContext("timer_overhead_ns", overhead);
@@ -109,6 +117,13 @@ int main(int argc, char** argv) {
                 return 1;
             }
             bench::pool_blocks() = static_cast<std::size_t>(blocks);
+        } else if (std::strncmp(argv[i], "--buffer_offset=", 16) == 0) {
+            const long offset = std::strtol(argv[i] + 16, nullptr, 10);
+            if (offset < 0 || offset > 48 || offset % 16 != 0) {
+                std::fprintf(stderr, "bad --buffer_offset (0, 16, 32 or 48): %s\n", argv[i]);
+                return 1;
+            }
+            bench::buffer_offset() = static_cast<std::size_t>(offset);
         } else {
             argv[out++] = argv[i];
         }
@@ -118,6 +133,12 @@ int main(int argc, char** argv) {
     bench::register_core();
 #if XFORM_BENCH_HAS_ROTATION
     bench::register_rotation();
+#endif
+#if XFORM_BENCH_HAS_TRANSFORMS
+    bench::register_transforms();
+#endif
+#if XFORM_BENCH_HAS_EULER
+    bench::register_euler();
 #endif
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -9,8 +9,8 @@
 # libbenchmark-dev python3 binutils, and clang-16 for --cxx clang++-16), as root or through sudo.
 # Output: the table on stdout and in <build dir>/bench_table.md; the raw results (Google Benchmark
 # JSON, one file per op and implementation) and console logs in <build dir>/results/.
-# A full run takes about 70 s on two cores from an empty build directory (under a minute when
-# already built).
+# A full run (26 ops) takes about 80 s on two cores when the binaries are built (2-3 minutes with
+# a rebuild).
 #
 # Options:
 #   --cxx COMPILER      C++ compiler (default: c++, i.e. GCC 12 on Debian 12)
@@ -19,6 +19,8 @@
 #   --reps N            repetitions per benchmark; the table quotes medians (default: 5)
 #   --min-time S        minimum timed seconds per repetition (default: 0.1)
 #   --filter REGEX      run only the benchmarks matching REGEX (Google Benchmark syntax)
+#   --buffer-offset N   start the timed loops' buffers N bytes past a 64-byte boundary (0, 16, 32,
+#                       48; default 0, cache-line aligned; 16-48 are what malloc may return)
 #   --quick             --reps 3 --min-time 0.02: a fast smoke run (numbers are rougher)
 #   -h, --help          this text
 set -euo pipefail
@@ -32,6 +34,7 @@ FLAGS="-O2 -march=native"
 REPS=5
 MIN_TIME=0.1
 FILTER=""
+BUFFER_OFFSET=0
 
 usage() { sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; }
 
@@ -43,6 +46,7 @@ while [ $# -gt 0 ]; do
         --reps) REPS=$2; shift 2 ;;
         --min-time) MIN_TIME=$2; shift 2 ;;
         --filter) FILTER=$2; shift 2 ;;
+        --buffer-offset) BUFFER_OFFSET=$2; shift 2 ;;
         --quick) REPS=3; MIN_TIME=0.02; shift ;;
         -h|--help) usage; exit 0 ;;
         *) echo "bench.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
@@ -96,7 +100,7 @@ echo "== demo (examples/demo.cpp)"
 
 # ---- benchmarks ----------------------------------------------------------------------------------
 ARGS=("--benchmark_repetitions=$REPS" --benchmark_report_aggregates_only=true
-      "--benchmark_min_time=$MIN_TIME" --benchmark_min_warmup_time=0.01)
+      "--benchmark_min_time=$MIN_TIME" --benchmark_min_warmup_time=0.01 "--buffer_offset=$BUFFER_OFFSET")
 
 # Interleaved: for each op, the three binaries run back to back (in a rotating order), so that a
 # change of load on a shared machine hits the implementations of an op alike.
@@ -118,7 +122,7 @@ for op in $OPS; do
     i=$((i + 1))
 done
 echo
-title="xform vs GLM ($(basename "${CXX_BIN:-c++}"), ${FLAGS})"
+title="xform vs GLM ($(basename "${CXX_BIN:-c++}"), ${FLAGS}$([ "$BUFFER_OFFSET" = 0 ] || echo ", buffers at +$BUFFER_OFFSET bytes"))"
 python3 scripts/bench_table.py "$RESULTS" --calls --title "$title" --out "$BUILD_DIR/bench_table.md"
 echo
 echo "(table written to $BUILD_DIR/bench_table.md)"

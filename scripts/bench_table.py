@@ -138,7 +138,7 @@ FUNC_RE = re.compile(r"^[0-9a-f]+ <(.*)>:$")
 OP_RE = re.compile(r"bench::ops::(\w+)")
 KERNEL_RE = re.compile(r"bench::(map1|map2|map_fixed|chain)<")
 LIBM = ("sqrtf", "sinf", "cosf", "sincosf", "acosf", "asinf", "atan2f", "atanf", "tanf", "expf", "logf", "sqrt",
-        "sin", "cos", "sincos", "acos", "asin", "atan2")
+        "sin", "cos", "sincos", "acos", "asin", "atan2", "hypotf", "hypot")
 
 
 def short_callee(text):
@@ -338,8 +338,15 @@ def main():
     lines.append("- flags: `%s` (the same for every binary)" % ctx_all("flags"))
     simd = ", ".join("%s: %s" % (impl, contexts[impl].get("impl_simd", "?")) for impl in IMPLS if impl in contexts)
     lines.append("- SIMD: %s" % simd)
-    lines.append("- GLM %s; float; %s seeded inputs per op (seed %s) in blocks of %s; medians of %s repetitions"
-                 % (ctx_all("glm_version"), ctx_all("pool_items"), ctx_all("seed"), ctx_all("block_items"),
+    offset = ctx_all("buffer_offset")
+    if offset == "?":
+        buffers = ""  # binaries from before the working buffers were aligned
+    elif offset == "0":
+        buffers = "; working buffers 64-byte aligned"
+    else:
+        buffers = "; working buffers %s bytes past a 64-byte boundary" % offset
+    lines.append("- GLM %s; float; %s seeded inputs per op (seed %s) in blocks of %s%s; medians of %s repetitions"
+                 % (ctx_all("glm_version"), ctx_all("pool_items"), ctx_all("seed"), ctx_all("block_items"), buffers,
                     "/".join(str(r) for r in reps) or "?"))
     if loads:
         allv = [v for vs in loads.values() for v in vs]

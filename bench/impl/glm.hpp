@@ -63,6 +63,19 @@ inline Mat4 to_impl(const m4& p) noexcept {
     return m;
 }
 
+inline float to_impl(const ang& p) noexcept { return p.a; }
+/// Euler angles in a vec3, in sequence order (GLM's builders take them as three scalars,
+/// quat(vec3) as one vec3).
+inline Vec3 to_impl(const e3& p) noexcept { return Vec3(p.a, p.b, p.c); }
+/// A rotation for extractEulerAngle*, which takes a mat4: the rotation, last row and column
+/// (0, 0, 0, 1).
+inline Mat4 to_impl(const rot3& p) noexcept {
+    Mat4 m(1.0f);
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) m[c][r] = p.m.c[c][r];
+    return m;
+}
+
 inline v3 to_pod(const Vec3& v) noexcept { return {v.x, v.y, v.z}; }
 inline v4 to_pod(const Vec4& v) noexcept { return {v.x, v.y, v.z, v.w}; }
 inline q4 to_pod(const Quat& q) noexcept { return {q.x, q.y, q.z, q.w}; }

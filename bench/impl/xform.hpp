@@ -30,7 +30,14 @@ inline Mat4 to_impl(const m4& p) noexcept {
     return m;
 }
 
+inline float to_impl(const ang& p) noexcept { return p.a; }
+/// Sequence order, as xform takes them.
+inline xform::euler_angles<float> to_impl(const e3& p) noexcept { return {p.a, p.b, p.c}; }
+/// A rotation for euler_from_mat3, which takes a mat3.
+inline Mat3 to_impl(const rot3& p) noexcept { return to_impl(p.m); }
+
 inline v3 to_pod(const Vec3& v) noexcept { return {v.x, v.y, v.z}; }
+inline e3 to_pod(const xform::euler_angles<float>& e) noexcept { return {e.first, e.second, e.third}; }
 inline v4 to_pod(const Vec4& v) noexcept { return {v.x, v.y, v.z, v.w}; }
 inline q4 to_pod(const Quat& q) noexcept { return {q.x, q.y, q.z, q.w}; }
 inline m3 to_pod(const Mat3& m) noexcept {
