@@ -134,11 +134,11 @@ XFORM_HD inline T wrap_pi(T a) noexcept {
 }
 
 template <class T>
-XFORM_HD inline mat3<T> axis_rotation(int axis, T angle) noexcept {
+XFORM_HD XFORM_INLINE mat3<T> axis_rotation(int axis, T angle) noexcept {
     return axis == 0 ? linear::rotation_x(angle) : (axis == 1 ? linear::rotation_y(angle) : linear::rotation_z(angle));
 }
 template <class T>
-XFORM_HD inline quat<T> axis_quat(int axis, T angle) noexcept {
+XFORM_HD XFORM_INLINE quat<T> axis_quat(int axis, T angle) noexcept {
     const T h = angle * T(0.5), s = std::sin(h), c = std::cos(h);
     return quat<T>(vec3<T>(axis == 0 ? s : T(0), axis == 1 ? s : T(0), axis == 2 ? s : T(0)), c);
 }
@@ -183,7 +183,7 @@ XFORM_HD inline euler_result<T> finish(const frame& f, T a, T b, T c, T lock_mea
 /// axis rotations (see the header comment), each as slide 12 writes it. Any angles, beyond 2 pi
 /// included; NaN gives NaN.
 template <class T>
-[[nodiscard]] XFORM_HD inline mat3<T> euler_to_mat3(euler_order order, const euler_angles<T>& e) noexcept {
+[[nodiscard]] XFORM_HD XFORM_INLINE mat3<T> euler_to_mat3(euler_order order, const euler_angles<T>& e) noexcept {
     const detail::frame f = detail::frame_of(order);
     const euler_angles<T> in = detail::to_intrinsic(f, e);
     const int third = f.proper ? f.i : f.k;
@@ -199,7 +199,7 @@ template <class T>
 /// The unit quaternion of Euler angles `e` in `order`: the Hamilton product of the three axis
 /// quaternions in the same order as the matrices. w may be negative (no canonicalization).
 template <class T>
-[[nodiscard]] XFORM_HD inline quat<T> euler_to_quat(euler_order order, const euler_angles<T>& e) noexcept {
+[[nodiscard]] XFORM_HD XFORM_INLINE quat<T> euler_to_quat(euler_order order, const euler_angles<T>& e) noexcept {
     const detail::frame f = detail::frame_of(order);
     const euler_angles<T> in = detail::to_intrinsic(f, e);
     const int third = f.proper ? f.i : f.k;
@@ -233,9 +233,10 @@ template <class T>
         // M = Rx(a) Ry(b) Rz(c): M02 = sin b, hypot(M00, M01) = cos b >= 0,
         // (M12, M22) = cos b (-sin a, cos a); residual Rx(-a) M = Ry(b) Rz(c): (N10, N11) = (sin c, cos c).
         const T cb = std::hypot(m(0, 0), m(0, 1));
-        const T b = std::atan2(m(0, 2), cb);
         const bool lock = cb <= tol;
+        // the first angle starts the dependent chain (atan2 -> sincos -> atan2): issue it first
         const T a = lock ? T(0) : std::atan2(-m(1, 2), m(2, 2));
+        const T b = std::atan2(m(0, 2), cb);
         const T sa = std::sin(a), ca = std::cos(a);
         const T n10 = ca * m(1, 0) + sa * m(2, 0);
         const T n11 = ca * m(1, 1) + sa * m(2, 1);
@@ -245,9 +246,9 @@ template <class T>
     // M = Rx(a) Ry(b) Rx(c): M00 = cos b, hypot(M01, M02) = sin b >= 0,
     // (M10, M20) = sin b (sin a, -cos a); residual Rx(-a) M = Ry(b) Rx(c): (-N12, N11) = (sin c, cos c).
     const T sb = std::hypot(m(0, 1), m(0, 2));
-    const T b = std::atan2(sb, m(0, 0));
     const bool lock = sb <= tol;
     const T a = lock ? T(0) : std::atan2(m(1, 0), -m(2, 0));
+    const T b = std::atan2(sb, m(0, 0));
     const T sa = std::sin(a), ca = std::cos(a);
     const T n12 = ca * m(1, 2) + sa * m(2, 2);
     const T n11 = ca * m(1, 1) + sa * m(2, 1);

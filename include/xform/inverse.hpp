@@ -30,7 +30,7 @@ template <class T>
 /// Inverse by cross products: the rows of the inverse are (c1 x c2, c2 x c0, c0 x c1) / det.
 /// Accuracy, range and singular input as for the 2x2 inverse.
 template <class T>
-[[nodiscard]] XFORM_HD constexpr mat3<T> inverse(const mat3<T>& m) noexcept {
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat3<T> inverse(const mat3<T>& m) noexcept {
     const vec3<T> r0 = cross(m[1], m[2]);
     const vec3<T> r1 = cross(m[2], m[0]);
     const vec3<T> r2 = cross(m[0], m[1]);
