@@ -28,6 +28,17 @@ XFORM_HD constexpr mat4<T> reverse_depth(mat4<T> m, depth_range range) noexcept 
     for (int c = 0; c < 4; ++c) m[c].z = range == depth_range::negative_one_to_one ? -m[c].z : m[c].w - m[c].z;
     return m;
 }
+// A perspective projection without its depth row: x and y scaled by the field of view, w = -z.
+template <class T>
+XFORM_HD inline mat4<T> perspective_xyw(T fovy, T aspect) noexcept {
+    const T f = T(1) / std::tan(fovy * T(0.5));
+    mat4<T> m = mat4<T>::zero();
+    m[0].x = f / aspect;
+    m[1].y = f;
+    m[2].w = T(-1);
+    return m;
+}
+
 // The clip-space z row of a perspective projection (m[2].z, m[3].z). Reversed depth is the
 // standard row with near and far swapped, computed directly (not as w - z, which cancels to a
 // relative error of eps * far / near in m[2].z).
@@ -55,12 +66,7 @@ template <class A, class T = angle_scalar_t<A>>
                                                   type_identity_t<T> z_far,
                                                   depth_range range = depth_range::negative_one_to_one,
                                                   depth_order order = depth_order::standard) noexcept {
-    const T fovy = static_cast<T>(fovy_angle);
-    const T f = T(1) / std::tan(fovy * T(0.5));
-    mat4<T> m = mat4<T>::zero();
-    m[0].x = f / aspect;
-    m[1].y = f;
-    m[2].w = T(-1);
+    mat4<T> m = detail::perspective_xyw(static_cast<T>(fovy_angle), aspect);
     detail::set_perspective_depth(m, z_near, z_far, range, order);
     return m;
 }
@@ -72,12 +78,7 @@ template <class A, class T = angle_scalar_t<A>>
 [[nodiscard]] XFORM_HD inline mat4<T> perspective_infinite(A fovy_angle, type_identity_t<T> aspect, type_identity_t<T> z_near,
                                                            depth_range range = depth_range::negative_one_to_one,
                                                            depth_order order = depth_order::standard) noexcept {
-    const T fovy = static_cast<T>(fovy_angle);
-    const T f = T(1) / std::tan(fovy * T(0.5));
-    mat4<T> m = mat4<T>::zero();
-    m[0].x = f / aspect;
-    m[1].y = f;
-    m[2].w = T(-1);
+    mat4<T> m = detail::perspective_xyw(static_cast<T>(fovy_angle), aspect);
     if (range == depth_range::negative_one_to_one) {
         m[2].z = T(-1);
         m[3].z = T(-2) * z_near;
