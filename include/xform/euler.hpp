@@ -166,11 +166,7 @@ XFORM_HD inline euler_result<T> finish(const frame& f, T a, T b, T c, T lock_mea
         a = k * c;
         c = T(0);
     }
-    if (f.proper) {
-        // nothing to do for the sign: M = Rx(a) Ry(b) Rx(c) exactly
-    } else {
-        c = c * static_cast<T>(f.s);
-    }
+    if (!f.proper) c = c * static_cast<T>(f.s);  // M = Rx(a) Ry(b) Rz(s c); proper orders have no sign
     euler_angles<T> e{wrap_pi(a), b, wrap_pi(c)};
     return {from_intrinsic(f, e), lock_measure, lock};
 }
