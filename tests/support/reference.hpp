@@ -210,6 +210,12 @@ xform::mat3<T> from_ld(const lmat3& m) {
 
 // ---- error metrics (long double, in radians or absolute units) -------------------------------
 
+/// The larger of a and b, NaN if either is NaN (std::fmax drops a NaN: a metric must not).
+inline ld max_nan(ld a, ld b) {
+    if (a != a || b != b) return std::numeric_limits<ld>::quiet_NaN();
+    return a > b ? a : b;
+}
+
 /// Angle of the rotation R_ref^T * R in [0, pi]: atan2 of |vee(M - M^T)| / 2 and (tr M - 1) / 2,
 /// accurate for small and large differences alike. Meaningful when both are rotations.
 inline ld rotation_distance(const lmat3& ref, const lmat3& test) {
@@ -237,10 +243,10 @@ ld quat_rotation_distance(const lquat& ref, const xform::quat<T>& test) {
 template <class T>
 ld quat_distance_up_to_sign(const lquat& ref, const xform::quat<T>& test) {
     const lquat q = to_ld(test);
-    const ld d1 = std::fmax(std::fmax(std::fabs(ref.x - q.x), std::fabs(ref.y - q.y)),
-                            std::fmax(std::fabs(ref.z - q.z), std::fabs(ref.w - q.w)));
-    const ld d2 = std::fmax(std::fmax(std::fabs(ref.x + q.x), std::fabs(ref.y + q.y)),
-                            std::fmax(std::fabs(ref.z + q.z), std::fabs(ref.w + q.w)));
+    const ld d1 = max_nan(max_nan(std::fabs(ref.x - q.x), std::fabs(ref.y - q.y)),
+                          max_nan(std::fabs(ref.z - q.z), std::fabs(ref.w - q.w)));
+    const ld d2 = max_nan(max_nan(std::fabs(ref.x + q.x), std::fabs(ref.y + q.y)),
+                          max_nan(std::fabs(ref.z + q.z), std::fabs(ref.w + q.w)));
     return std::fmin(d1, d2);
 }
 
@@ -257,7 +263,7 @@ ld orthogonality_error(const xform::mat3<T>& r) {
     const lmat3 p = transpose(m) * m;
     ld e = 0;
     for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) e = std::fmax(e, std::fabs(p.at(i, j) - (i == j ? 1 : 0)));
+        for (int j = 0; j < 3; ++j) e = max_nan(e, std::fabs(p.at(i, j) - (i == j ? 1 : 0)));
     return e;
 }
 
@@ -266,7 +272,7 @@ template <class T>
 ld max_abs_diff(const lmat3& ref, const xform::mat3<T>& m) {
     ld e = 0;
     for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) e = std::fmax(e, std::fabs(ref.at(i, j) - static_cast<ld>(m[j][i])));
+        for (int j = 0; j < 3; ++j) e = max_nan(e, std::fabs(ref.at(i, j) - static_cast<ld>(m[j][i])));
     return e;
 }
 
@@ -274,7 +280,7 @@ ld max_abs_diff(const lmat3& ref, const xform::mat3<T>& m) {
 template <class T>
 ld max_abs_diff(lvec3 ref, const xform::vec3<T>& v) {
     const lvec3 d = ref - to_ld(v);
-    return std::fmax(std::fmax(std::fabs(d.x), std::fabs(d.y)), std::fabs(d.z));
+    return max_nan(max_nan(std::fabs(d.x), std::fabs(d.y)), std::fabs(d.z));
 }
 
 inline std::ostream& operator<<(std::ostream& os, lvec3 v) { return os << '(' << v.x << ", " << v.y << ", " << v.z << ')'; }

@@ -1,0 +1,91 @@
+// xform: the quaternion exponential, logarithm, power and square root, for general (non-unit)
+// quaternions.
+//
+// For q = (v, w) with |v| = a:
+//   exp(q)    = e^w (sin(a)/a v, cos a)                     (uses w; exp((v, 0)) is unit)
+//   log(q)    = (atan2(a, w)/a v, ln |q|)                   (principal branch, angle in [0, pi])
+//   pow(q, t) = |q|^t (sin(t alpha) v/a, cos(t alpha)),  alpha = atan2(a, |w|), with q's sign
+//               chosen so that w >= 0: the shortest path, so pow(q, t) is the rotation of q scaled
+//               to t times its angle (at most pi), as slerp(identity, q, t)
+//   sqrt(q)   = pow(q, 1/2) without trigonometry: (v, |q| + |w|) / sqrt(2 (|q| + |w|)), with the
+//               same sign choice, so sqrt(q)^2 == q when w >= 0 and == -q when w < 0 (the same
+//               rotation as q)
+// The exponential is the rotation one: for a pure quaternion (v, 0), exp is the rotation by the
+// angle 2|v| about v: exp((phi/2, 0)) == so3::exp(phi). The log of a unit quaternion is
+// (phi/2, 0) with phi the rotation vector of q when w >= 0 (of -q's long way round when w < 0:
+// the principal log does not fold the sign; `rotation_vector` does).
+//
+// Angles come from atan2 and sin(a)/a, so tiny vector parts keep their full relative accuracy
+// (GLM's exp returns a zero quaternion and its log drops the vector part below |v| = eps; its
+// pow returns a real below |v| = sqrt(eps)); docs/glm.md has the measurements.
+#ifndef XFORM_QUAT_EXP_HPP
+#define XFORM_QUAT_EXP_HPP
+
+#include <cmath>
+#include <limits>
+
+#include "angle.hpp"
+#include "quat.hpp"
+
+XFORM_NAMESPACE_BEGIN
+
+/// The quaternion exponential e^q = e^w (sin(a)/a v, cos a), a = |v| (scaled norm): uses w (a
+/// real quaternion (0, w) gives (0, e^w)); tiny and denormal v give e^w (v, 1), never a zero
+/// quaternion. exp(log(q)) == q within a few eps for q != 0. Overflows to inf (and inf * 0 to NaN
+/// in a component) for w beyond about 88 (float) / 709 (double); NaN gives NaN.
+template <class T>
+[[nodiscard]] XFORM_HD inline quat<T> exp(const quat<T>& q) noexcept {
+    const vec3<T> v = q.vec();
+    const T a = length(v);
+    const T s = a > T(0) ? std::sin(a) / a : T(1);  // sin(a)/a, 1 at a == 0 (a NaN v stays NaN)
+    const T e = std::exp(q.w);
+    return quat<T>(v * (e * s), e * std::cos(a));
+}
+
+/// The principal quaternion logarithm (atan2(a, w)/a v, ln|q|), a = |v|, |q| from a scaled norm:
+/// vector part of length in [0, pi]. Right for non-unit q; tiny angles keep their relative
+/// accuracy (v / |q| to first order). A real q = (0, w): (0, ln w) for w > 0, and for w < 0,
+/// where every unit axis is a logarithm, (pi, 0, 0, ln|w|) (the x axis). The zero quaternion
+/// gives (0, 0, 0, -inf); NaN gives NaN.
+template <class T>
+[[nodiscard]] XFORM_HD inline quat<T> log(const quat<T>& q) noexcept {
+    const vec3<T> v = q.vec();
+    const T a = length(v);
+    const T ln = std::log(length(q.xyzw()));
+    if (a > T(0)) return quat<T>(v * (std::atan2(a, q.w) / a), ln);
+    if (q.w < T(0)) return quat<T>(vec3<T>(pi_v<T>, T(0), T(0)), ln);
+    return quat<T>(v * T(0) * q.w, ln);  // (0, ln w); NaN in w or v propagates
+}
+
+/// The power q^t along the shortest path: |q|^t (sin(t alpha) v/a, cos(t alpha)) with q's sign
+/// chosen so that w >= 0 and alpha = atan2(a, |w|) in [0, pi/2] the half angle. For unit q it is
+/// the rotation about q's axis by t times q's angle (at most pi), slerp(identity, q, t): t = 0
+/// gives the identity, t = 1 gives q or -q (w >= 0), t = -1 the inverse. The zero quaternion
+/// gives (0, 0, 0, 0^t) = 0 for t > 0, the identity for t == 0, inf for t < 0. NaN gives NaN.
+template <class T>
+[[nodiscard]] XFORM_HD inline quat<T> pow(const quat<T>& q, type_identity_t<T> t) noexcept {
+    const quat<T> c = q.w < T(0) ? -q : q;
+    const vec3<T> v = c.vec();
+    const T a = length(v);
+    const T m = std::pow(length(c.xyzw()), t);
+    if (!(a > T(0))) return quat<T>(v * T(0) * t, m);  // real q: (0, |q|^t); NaN propagates
+    const T phi = t * std::atan2(a, c.w);
+    return quat<T>(v * (m * std::sin(phi) / a), m * std::cos(phi));
+}
+
+/// The square root along the shortest path, pow(q, 1/2) without trigonometry:
+/// (v/2, h) / sqrt(h) with h = (|q| + |w|)/2 and q's sign chosen so that w >= 0. sqrt(q)^2 is q
+/// when w >= 0 and -q when w < 0, the same rotation (so for unit q the rotation by half q's
+/// angle, at most pi/2). Within 2 eps. The zero quaternion gives zero; NaN gives NaN.
+template <class T>
+[[nodiscard]] XFORM_HD inline quat<T> sqrt(const quat<T>& q) noexcept {
+    const quat<T> c = q.w < T(0) ? -q : q;
+    const T h = T(0.5) * length(c.xyzw()) + T(0.5) * c.w;
+    if (h == T(0)) return quat<T>::zero();
+    const T r = std::sqrt(h);
+    return quat<T>(c.vec() * (T(0.5) / r), h / r);
+}
+
+XFORM_NAMESPACE_END
+
+#endif // XFORM_QUAT_EXP_HPP
