@@ -314,25 +314,25 @@ template <class T>
 /// Right plus: x * exp(tau) (tau in x's local frame), the rotation renormalized.
 template <class T>
 [[nodiscard]] XFORM_HD inline rigid<T> plus_right(const rigid<T>& x, const twist<T>& tau) noexcept {
-    return normalize(x * exp(tau));
+    return normalize(x * se3::exp(tau));
 }
 
 /// Left plus: exp(tau) * x (tau in the fixed frame), the rotation renormalized.
 template <class T>
 [[nodiscard]] XFORM_HD inline rigid<T> plus_left(const rigid<T>& x, const twist<T>& tau) noexcept {
-    return normalize(exp(tau) * x);
+    return normalize(se3::exp(tau) * x);
 }
 
 /// Right minus: log(x^-1 * y); plus_right(x, minus_right(y, x)) == y. Unit rotations.
 template <class T>
 [[nodiscard]] XFORM_HD inline twist<T> minus_right(const rigid<T>& y, const rigid<T>& x) noexcept {
-    return log(inverse(x) * y);
+    return se3::log(inverse(x) * y);
 }
 
 /// Left minus: log(y * x^-1); plus_left(x, minus_left(y, x)) == y. Unit rotations.
 template <class T>
 [[nodiscard]] XFORM_HD inline twist<T> minus_left(const rigid<T>& y, const rigid<T>& x) noexcept {
-    return log(y * inverse(x));
+    return se3::log(y * inverse(x));
 }
 
 /// The default plus is the right plus, x * exp(tau).

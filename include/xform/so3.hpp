@@ -239,13 +239,13 @@ template <class T>
 /// renormalized (so a long chain of updates does not drift from unit length).
 template <class T>
 [[nodiscard]] XFORM_HD inline quat<T> plus_right(const quat<T>& x, const vec3<T>& tau) noexcept {
-    return normalize(x * exp(tau));
+    return normalize(x * so3::exp(tau));
 }
 
 /// Left plus: exp(tau) * x, the rotation tau (in the fixed frame) applied to x, renormalized.
 template <class T>
 [[nodiscard]] XFORM_HD inline quat<T> plus_left(const quat<T>& x, const vec3<T>& tau) noexcept {
-    return normalize(exp(tau) * x);
+    return normalize(so3::exp(tau) * x);
 }
 
 /// Right minus: log(x^-1 * y), the local-frame rotation vector taking x to y along the
@@ -253,14 +253,14 @@ template <class T>
 /// Unit x and y (the conjugate stands for the inverse).
 template <class T>
 [[nodiscard]] XFORM_HD inline vec3<T> minus_right(const quat<T>& y, const quat<T>& x) noexcept {
-    return log(conjugate(x) * y);
+    return so3::log(conjugate(x) * y);
 }
 
 /// Left minus: log(y * x^-1), the fixed-frame rotation vector taking x to y along the shortest
 /// path; plus_left(x, minus_left(y, x)) is y up to sign. Unit x and y.
 template <class T>
 [[nodiscard]] XFORM_HD inline vec3<T> minus_left(const quat<T>& y, const quat<T>& x) noexcept {
-    return log(y * conjugate(x));
+    return so3::log(y * conjugate(x));
 }
 
 /// The default plus is the right plus, x * exp(tau) (as manif and Sola et al.).
@@ -291,7 +291,7 @@ template <class T>
 /// gives NaN; infinite r gives NaN.
 template <class T>
 [[nodiscard]] XFORM_HD inline vec3<T> canonical(const vec3<T>& r) noexcept {
-    return log(exp(r));
+    return so3::log(so3::exp(r));
 }
 
 /// Grassia's reparameterization (Grassia 1998, "Practical parameterization of rotations using
@@ -342,7 +342,7 @@ XFORM_HD inline void unwrap(vec3<T>* r, std::size_t count) noexcept {
 /// rotations by weights. Exactly exp(r0) at t = 0 and exp(r1') (the rotation of r1) at t = 1.
 template <class T>
 [[nodiscard]] XFORM_HD inline quat<T> exp_lerp(const vec3<T>& r0, const vec3<T>& r1, type_identity_t<T> t) noexcept {
-    return exp(r0 * (T(1) - t) + nearest(r1, r0) * t);
+    return so3::exp(r0 * (T(1) - t) + nearest(r1, r0) * t);
 }
 
 } // namespace so3
