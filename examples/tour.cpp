@@ -81,6 +81,27 @@ int main() {
     const quatd half = slerp(quatd::identity(), r, 0.5);
     check(approx_equal(angle(half), pi_v<double> / 4), "slerp halfway");
 
+    // --- Lie groups ------------------------------------------------------------------------------
+    const vec3d phi(0.1, -0.2, 0.3);
+    check(approx_equal(so3::log(so3::exp(phi)), phi), "so3::log(so3::exp(phi)) == phi");
+    const vec3d d(1e-7, -2e-7, 3e-7);
+    const vec3d step = so3::minus(so3::exp(phi + d), so3::exp(phi));  // ~= J_r(phi) d
+    check(length(step - so3::right_jacobian(phi) * d) < 1e-12, "exp(phi + d) ~= exp(phi) exp(J_r d)");
+    check(approx_equal(so3::right_jacobian_inverse(phi) * so3::right_jacobian(phi), mat3d::identity()), "J_r^-1 J_r == I");
+    const quatd r2 = so3::plus(r, phi);
+    check(same_rotation(r2, r * so3::exp(phi)) && approx_equal(so3::minus(r2, r), phi), "plus is r exp(phi), minus undoes it");
+    check(approx_equal(so3::canonical(vec3d(0, 0, 7)), vec3d(0, 0, 7 - 2 * pi_v<double>)), "canonical: into the pi-ball");
+    check(approx_equal(so3::nearest(vec3d(0, 0, -3), vec3d(0, 0, 3)), vec3d(0, 0, 2 * pi_v<double> - 3)), "nearest: continuous across pi");
+    const twistd xi{vec3d(1, 0, 0), vec3d(0, 0, pi_v<double> / 2)};
+    const rigid<double> screw = se3::exp(xi);
+    check(approx_equal(screw.translation, vec3d(2 / pi_v<double>, 2 / pi_v<double>, 0)), "se3::exp: translation J_l(phi) rho");
+    const twistd back_xi = se3::log(screw);
+    check(approx_equal(back_xi.linear, xi.linear) && approx_equal(back_xi.angular, xi.angular), "se3::log(se3::exp(xi)) == xi");
+    check(approx_equal(transform_point(screw * se3::exp(xi) * inverse(screw), v), transform_point(se3::exp(se3::adjoint(screw) * xi), v)),
+          "x exp(xi) x^-1 == exp(Ad_x xi)");
+    check(same_rotation(exp(quatd::pure(phi / 2.0)), so3::exp(phi)), "quaternion exp of phi/2 is the rotation exp(phi)");
+    check(same_rotation(pow(r, 0.5) * pow(r, 0.5), r) && same_rotation(sqrt(r), pow(r, 0.5)), "pow and sqrt: half the rotation");
+
     std::printf("%s\n", failures ? "tour: FAILED" : "tour: all claims hold");
     return failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }

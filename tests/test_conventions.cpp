@@ -2,6 +2,9 @@
 // docs/conventions.md lists each convention with an example and the name of its test here.
 #include "core_support.hpp"
 
+#include <xform/se3.hpp>
+#include <xform/so3.hpp>
+
 #include <cstddef>
 
 namespace xf = xform;
@@ -259,4 +262,37 @@ TYPED_TEST(Conventions, ConstexprFunctionsWithoutCmathAreConstantExpressions) {
     constexpr auto k = xf::quat<T>::from_xyzw(T(1), T(0), T(0), T(0)) * xf::quat<T>::from_xyzw(T(0), T(1), T(0), T(0));
     static_assert(k == xf::quat<T>::from_xyzw(T(0), T(0), T(1), T(0)));
     SUCCEED();
+}
+
+// Lie groups: `plus` is the right plus, x (+) tau = x * exp(tau), tau in x's local frame;
+// `plus_left` is exp(tau) * x; `minus` undoes `plus`.
+TYPED_TEST(Conventions, LiePlusIsTheRightPlusXTimesExpTau) {
+    using T = TypeParam;
+    const xf::quat<T> x = qz90<T>();
+    const xf::vec3<T> tau(T(0.25), T(0), T(0));  // about x's own x axis, which x turned to world y
+    const xf::quat<T> p = xf::so3::plus(x, tau);
+    EXPECT_TRUE(xf::same_rotation(p, xf::quat_from_rotation_vector(xf::vec3<T>(T(0), T(0.25), T(0))) * x, T(4)));
+    EXPECT_TRUE(xf::same_rotation(xf::so3::plus_left(x, tau), xf::quat_from_rotation_vector(tau) * x, T(4)));
+    EXPECT_FALSE(xf::same_rotation(xf::so3::plus_left(x, tau), p, T(4)));
+    EXPECT_TRUE(xf::approx_equal(xf::so3::minus(p, x), tau, T(4)));
+}
+
+// Lie groups: a twist is (linear, angular): data() and operator[] give rho then phi, and every
+// 6x6 matrix has its rows and columns in that order.
+TYPED_TEST(Conventions, LieTwistIsTheLinearPartThenTheAngularPart) {
+    using T = TypeParam;
+    const xf::twist<T> lin{xf::vec3<T>(T(1), T(2), T(3)), xf::vec3<T>()};
+    EXPECT_EQ(lin.data()[0], T(1));
+    EXPECT_EQ(lin[2], T(3));
+    EXPECT_EQ(lin[3], T(0));
+    EXPECT_EQ(xf::se3::exp(lin).translation, lin.linear);  // a pure linear twist translates by rho
+    EXPECT_EQ(xf::se3::exp(lin).rotation, xf::quat<T>::identity());
+    const xf::twist<T> ang{xf::vec3<T>(), xf::vec3<T>(T(0), T(0), T(0.5))};
+    EXPECT_EQ(xf::se3::exp(ang).rotation, xf::quat_from_rotation_vector(ang.angular));
+    EXPECT_EQ(xf::se3::exp(ang).translation, xf::vec3<T>());
+    // the linear part of ad(lin) applied to ang is lin x ang: row block 0, column block 1
+    const xf::mat6<T> a = xf::se3::ad(lin);
+    EXPECT_EQ(a.at(0, 4), a.blocks[0][1].at(0, 1));
+    EXPECT_EQ(a.at(0, 4), -lin.linear.z);  // hat(rho)(0, 1) = -rho.z
+    EXPECT_EQ(a.at(4, 0), T(0));           // the lower-left block is zero
 }

@@ -23,6 +23,9 @@
 //                by a replaceable hook (xform::set_assert_handler, or define XFORM_ASSERT).
 //  constexpr     every function that needs no <cmath> is constexpr; all are noexcept and the
 //                pure ones [[nodiscard]].
+//  Lie groups    so3::plus(x, tau) is the right plus x * exp(tau) (plus_left: exp(tau) * x);
+//                minus(y, x) = log(x^-1 y); a twist (se3.hpp) is (linear, angular), rho then phi,
+//                and the rows and columns of every 6x6 matrix follow that order.
 // ============================================================================================
 #ifndef XFORM_XFORM_HPP
 #define XFORM_XFORM_HPP
@@ -43,6 +46,9 @@
 #include "bounds.hpp"
 #include "euler.hpp"
 #include "interpolate.hpp"
+#include "quat_exp.hpp"
+#include "so3.hpp"
+#include "se3.hpp"
 #include "io.hpp"
 
 #endif // XFORM_XFORM_HPP
