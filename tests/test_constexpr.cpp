@@ -9,6 +9,8 @@
 // angle, axis, angular_distance, same_rotation, is_finite.
 #include "core_support.hpp"
 
+#include <xform/se3.hpp>
+
 namespace xf = xform;
 using namespace xform::literals;
 
@@ -230,6 +232,20 @@ static_assert(angles(), "degree literals and radians/degrees are constexpr");
 
 XT_TYPED_SUITE(Constexpr);
 
+// se3.hpp: the twist algebra, hat and vee, ad, the bracket and the mat6 operations.
+template <class T>
+constexpr bool lie_algebra() {
+    const xf::twist<T> a{xf::vec3<T>(T(1), T(2), T(3)), xf::vec3<T>(T(0), T(0), T(1))};
+    const xf::twist<T> b{xf::vec3<T>(T(-1), T(0), T(2)), xf::vec3<T>(T(1), T(0), T(0))};
+    const xf::twist<T> c = xf::se3::bracket(a, b);
+    const xf::mat6<T> ad = xf::se3::ad(a);
+    const xf::mat6<T> adt = xf::transpose(xf::mat6<T>::identity() * ad);
+    // [a, b] = (phi_a x rho_b + rho_a x phi_b, phi_a x phi_b) = ((0, -1, 0) + (0, 3, -2), (0, 1, 0))
+    return c == xf::twist<T>{xf::vec3<T>(T(0), T(2), T(-2)), xf::vec3<T>(T(0), T(1), T(0))} && ad * b == c &&
+           xf::se3::vee(xf::se3::hat(a)) == a && (a + b) - b == a && -a * T(2) == a * T(-2) && T(2) * a == a * T(2) &&
+           a != b && adt.at(4, 0) == ad.at(0, 4) && xf::mat6<T>::zero().at(0, 0) == T(0) && a[4] == T(0) && a[5] == T(1);
+}
+
 TYPED_TEST(Constexpr, ConstructionAndAccess) { EXPECT_TRUE(construction<TypeParam>()); }
 TYPED_TEST(Constexpr, Arithmetic) { EXPECT_TRUE(arithmetic<TypeParam>()); }
 TYPED_TEST(Constexpr, Products) { EXPECT_TRUE(products<TypeParam>()); }
@@ -237,6 +253,10 @@ TYPED_TEST(Constexpr, MatrixFunctions) { EXPECT_TRUE(matrix_functions<TypeParam>
 TYPED_TEST(Constexpr, QuaternionFunctions) { EXPECT_TRUE(quaternion_functions<TypeParam>()); }
 TYPED_TEST(Constexpr, ComparisonsAndComponentWise) { EXPECT_TRUE(comparisons_and_componentwise<TypeParam>()); }
 TEST(ConstexprAngles, LiteralsAndConversions) { EXPECT_TRUE(angles()); }
+TYPED_TEST(Constexpr, LieAlgebra) {
+    static_assert(lie_algebra<TypeParam>());
+    EXPECT_TRUE(lie_algebra<TypeParam>());
+}
 
 TYPED_TEST(Constexpr, FunctionsAreNoexcept) {
     using T = TypeParam;
