@@ -6,8 +6,9 @@
 #   bench_glm        GLM plain
 #   bench_glm_simd   GLM with GLM_FORCE_INTRINSICS + GLM_FORCE_DEFAULT_ALIGNED_GENTYPES (a binary
 #                    of its own: the switches change GLM's types, so mixing would break the ODR)
-# Benchmark names are `<op>/<impl>`; scripts/bench_table.py pairs them. scripts/bench.sh is the
-# README's bench command (build, demo, run, table).
+# Benchmark names are `<op>/<impl>`; scripts/bench_table.py pairs them. Ops GLM has no
+# equivalent of are registered in bench_xform only (add_xform_only in bench_common.hpp).
+# scripts/bench.sh is the README's bench command (build, demo, run, table).
 find_package(benchmark REQUIRED)
 find_package(glm REQUIRED CONFIG)
 
@@ -45,6 +46,12 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/include/xform/euler.hpp)
     list(APPEND _xform_bench_sources bench_euler.cpp)
     set(_xform_bench_has_euler 1)
 endif()
+set(_xform_bench_has_lie 0)
+if(EXISTS ${PROJECT_SOURCE_DIR}/include/xform/so3.hpp AND EXISTS ${PROJECT_SOURCE_DIR}/include/xform/se3.hpp
+   AND EXISTS ${PROJECT_SOURCE_DIR}/include/xform/quat_exp.hpp)
+    list(APPEND _xform_bench_sources bench_lie.cpp)
+    set(_xform_bench_has_lie 1)
+endif()
 
 # GLM_ENABLE_EXPERIMENTAL (for gtx/euler_angles.hpp: eulerAngleX/Y/Z/XYZ, extractEulerAngleXYZ)
 # in every binary and translation unit alike; it enables headers and changes no type.
@@ -56,7 +63,8 @@ function(xform_add_benchmark name impl)
     target_compile_definitions(${name} PRIVATE XFORM_BENCH_IMPL_${impl}=1 GLM_ENABLE_EXPERIMENTAL
                                XFORM_BENCH_HAS_ROTATION=${_xform_bench_has_rotation}
                                XFORM_BENCH_HAS_TRANSFORMS=${_xform_bench_has_transforms}
-                               XFORM_BENCH_HAS_EULER=${_xform_bench_has_euler})
+                               XFORM_BENCH_HAS_EULER=${_xform_bench_has_euler}
+                               XFORM_BENCH_HAS_LIE=${_xform_bench_has_lie})
 endfunction()
 
 xform_add_benchmark(bench_xform XFORM)

@@ -82,6 +82,14 @@ struct e3 { float a, b, c; };           // Euler angles (first, second, third) i
 /// xform's euler_from_mat3 a mat3, GLM's extractEulerAngle* a mat4 (the rotation, with last row
 /// and column (0, 0, 0, 1)). The same values either way.
 struct rot3 { m3 m; };
+/// A twist (an element of se(3)): linear part rho first, then angular part phi (a rotation vector).
+struct tw6 { v3 rho, phi; };
+/// A rigid transform: a unit quaternion and a translation (x -> R x + t).
+struct rt7 { q4 q; v3 t; };
+/// A result and a 3x3 Jacobian with it: a quaternion (exp with its Jacobian), a vector (log with
+/// its inverse Jacobian).
+struct q4m3 { q4 q; m3 m; };
+struct v3m3 { v3 v; m3 m; };
 
 // ---- generator ------------------------------------------------------------------------------
 
@@ -260,6 +268,29 @@ inline v3 gen_rotvec(rng& r) noexcept {
     }
 }
 
+/// A pure quaternion (v, 0), v a rotation vector as gen_rotvec (|v| in (0, pi)): where the
+/// quaternion exponential of GLM, which ignores w, is the exponential.
+inline q4 gen_pure_quat(rng& r) noexcept {
+    const v3 v = gen_rotvec(r);
+    return {v.x, v.y, v.z, 0.0f};
+}
+/// A non-unit quaternion with w >= 0: a random direction with norm in (0.5, 2).
+inline q4 gen_nonunit_canonical_quat(rng& r) noexcept {
+    const dq q = gen_unit_quat_d(r, true);
+    const double s = r.uniform(0.5, 2.0);
+    return {f(q.x * s), f(q.y * s), f(q.z * s), f(q.w * s)};
+}
+/// A twist: rho in (-1, 1)^3, phi a rotation vector as gen_rotvec.
+inline tw6 gen_twist(rng& r) noexcept {
+    const v3 rho = gen_vec3(r);
+    return {rho, gen_rotvec(r)};
+}
+/// A rigid transform: a uniform unit quaternion (w of either sign), translation in (-1, 1)^3.
+inline rt7 gen_rigid(rng& r) noexcept {
+    const q4 q = gen_unit_quat(r);
+    return {q, gen_vec3(r)};
+}
+
 // ---- checks ---------------------------------------------------------------------------------
 
 /// A checksum of outputs: sum of (k + 1) * component k over every item (in double), and the
@@ -292,6 +323,22 @@ inline void check_add(checksum& c, const m3& m) noexcept { c.add(&m.c[0][0], 9);
 inline void check_add(checksum& c, const m4& m) noexcept { c.add(&m.c[0][0], 16); }
 /// Quaternions: the raw components (products and normalizations are sign-deterministic).
 inline void check_add(checksum& c, const q4& q) noexcept { c.add(&q.x, 4); }
+inline void check_add(checksum& c, const tw6& t) noexcept {
+    c.add(&t.rho.x, 3);
+    c.add(&t.phi.x, 3);
+}
+inline void check_add(checksum& c, const rt7& t) noexcept {
+    c.add(&t.q.x, 4);
+    c.add(&t.t.x, 3);
+}
+inline void check_add(checksum& c, const q4m3& r) noexcept {
+    c.add(&r.q.x, 4);
+    c.add(&r.m.c[0][0], 9);
+}
+inline void check_add(checksum& c, const v3m3& r) noexcept {
+    c.add(&r.v.x, 3);
+    c.add(&r.m.c[0][0], 9);
+}
 
 /// A quaternion compared as a rotation (conversions may return q or -q).
 struct rotq4 { q4 q; };
@@ -677,11 +724,25 @@ benchmark::internal::Benchmark* add(const std::string& op, const char* impl, Fn&
     return benchmark::RegisterBenchmark(name.c_str(), std::forward<Fn>(fn))->Unit(benchmark::kNanosecond)->UseManualTime();
 }
 
+/// The label of the ops only xform has (GLM has no equivalent): only bench_xform registers them,
+/// through add_xform_only, and scripts/bench_table.py expects no GLM result for an op so labelled.
+inline constexpr const char* kXformOnly = "xform only";
+
+/// Registers `op/impl` as add does, for an op only xform has: labelled kXformOnly.
+template <class Fn>
+benchmark::internal::Benchmark* add_xform_only(const std::string& op, const char* impl, Fn fn) {
+    return add(op, impl, [fn](benchmark::State& st) {
+        st.SetLabel(kXformOnly);
+        fn(st);
+    });
+}
+
 /// Registration, one function per source file (called from main in this order).
 void register_core();
 void register_rotation();
 void register_transforms();
 void register_euler();
+void register_lie();
 /// Context printed with the results (compiler, flags, CPU, implementation, seed...).
 void add_context();
 

@@ -140,6 +140,9 @@ int main(int argc, char** argv) {
 #if XFORM_BENCH_HAS_EULER
     bench::register_euler();
 #endif
+#if XFORM_BENCH_HAS_LIE
+    bench::register_lie();
+#endif
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     benchmark::RunSpecifiedBenchmarks();

@@ -9,8 +9,8 @@
 # libbenchmark-dev python3 binutils, and clang-16 for --cxx clang++-16), as root or through sudo.
 # Output: the table on stdout and in <build dir>/bench_table.md; the raw results (Google Benchmark
 # JSON, one file per op and implementation) and console logs in <build dir>/results/.
-# A full run (26 ops) takes about 80 s on two cores when the binaries are built (2-3 minutes with
-# a rebuild).
+# A full run (48 ops, 12 of them xform only) takes about 2 minutes on two cores when the binaries
+# are built (3-4 minutes with a rebuild).
 #
 # Options:
 #   --cxx COMPILER      C++ compiler (default: c++, i.e. GCC 12 on Debian 12)
@@ -114,6 +114,8 @@ i=0
 for op in $OPS; do
     for j in 0 1 2; do
         impl=${IMPLS[$(( (i + j) % 3 ))]}
+        # an op only xform has (GLM has no equivalent) is not in the GLM binaries
+        [ -n "$("$BUILD_DIR/bench/bench_$impl" --benchmark_list_tests "--benchmark_filter=^$op/" 2>/dev/null)" ] || continue
         "$BUILD_DIR/bench/bench_$impl" "${ARGS[@]}" "--benchmark_filter=^$op/" \
             "--benchmark_out=$RESULTS/$(printf %02d "$i").${op}.${impl}.json" --benchmark_out_format=json >>"$RESULTS/bench_$impl.log" 2>&1 \
             || { cat "$RESULTS/bench_$impl.log"; exit 1; }

@@ -10,9 +10,10 @@ command line), or runs the binaries itself (--run BIN...), pairs benchmarks name
 
 with medians over repetitions of the time per item (ns), the CPU, compiler and flags of the
 binaries, and notes: ops whose output checksums disagree between implementations, and ops whose
-timed loop was interrupted often. With --calls it also disassembles the binaries (objdump) and
-reports how each timed loop was compiled: the widest vector registers it uses and the functions
-it still calls out of line (an op GCC did not inline).
+timed loop was interrupted often. Ops labelled "xform only" (GLM has no equivalent) have no GLM
+results; ops named `<op>_d` are the double precision variants of `<op>`. With --calls it also
+disassembles the binaries (objdump) and reports how each timed loop was compiled: the widest
+vector registers it uses and the functions it still calls out of line (an op GCC did not inline).
 
 Examples:
     scripts/bench_table.py build/bench/bench_xform.json build/bench/bench_glm.json \\
@@ -33,6 +34,7 @@ import tempfile
 
 IMPLS = ("xform", "glm", "glm_simd")
 GLM_IMPLS = ("glm", "glm_simd")
+XFORM_ONLY = "xform only"  # the label of the ops only bench_xform registers (bench_common.hpp)
 SUFFIXES = ("/manual_time", "/real_time", "/process_time")
 
 
@@ -68,6 +70,7 @@ class Result:
         self.interrupted = 0.0
         self.cv = None          # coefficient of variation over the repetitions
         self.error = None
+        self.label = ""
 
 
 def load(doc):
@@ -115,6 +118,7 @@ def load(doc):
         if runs or key in medians:
             r.checksum = src.get("checksum")
             r.chk_scale = src.get("chk_scale")
+            r.label = src.get("label", "")
         results[key] = r
     return results, doc.get("context", {})
 
@@ -138,7 +142,8 @@ FUNC_RE = re.compile(r"^[0-9a-f]+ <(.*)>:$")
 OP_RE = re.compile(r"bench::ops::(\w+)")
 KERNEL_RE = re.compile(r"bench::(map1|map2|map_fixed|chain)<")
 LIBM = ("sqrtf", "sinf", "cosf", "sincosf", "acosf", "asinf", "atan2f", "atanf", "tanf", "expf", "logf", "sqrt",
-        "sin", "cos", "sincos", "acos", "asin", "atan2", "hypotf", "hypot")
+        "sin", "cos", "sincos", "acos", "asin", "atan2", "hypotf", "hypot",
+        "powf", "exp", "log", "pow")
 
 
 def short_callee(text):
@@ -287,6 +292,7 @@ def main():
     lines.append("|---|---:|---:|---:|---:|")
     notes = []
     failures = []
+    xform_only = []
     for op in ops:
         row = {impl: results.get((op, impl)) for impl in IMPLS}
         ratio = "-"
@@ -294,7 +300,10 @@ def main():
         best = [row[i].ns for i in GLM_IMPLS if row[i] is not None and row[i].ns is not None and not row[i].error]
         if x is not None and x.ns is not None and not x.error and best:
             ratio = "%.2f" % (x.ns / min(best))
-        label = op + (" (latency)" if op.endswith("_latency") else "")
+        label = op + (" (latency)" if op.endswith("_latency") else " (double)" if op.endswith("_d") else "")
+        only = x is not None and x.label == XFORM_ONLY
+        if only:
+            xform_only.append(op)
         lines.append("| %s | %s | %s | %s | %s |" % (label, fmt_ns(row["xform"]), fmt_ns(row["glm"]),
                                                      fmt_ns(row["glm_simd"]), ratio))
         # checks
@@ -309,6 +318,8 @@ def main():
                                  % (op, impl, r.checksum, ref_impl, ref.checksum))
         for impl in IMPLS:
             r = row[impl]
+            if r is None and only and impl in GLM_IMPLS:
+                continue  # GLM has no equivalent: no GLM binary registers the op
             if r is None:
                 failures.append(op)
                 notes.append("- %s/%s: missing" % (op, impl))
@@ -321,6 +332,9 @@ def main():
                 notes.append("- %s/%s: %.1f%% of timed passes were interrupted by the OS (busy machine)"
                              % (op, impl, 100 * r.interrupted))
     lines.append("")
+    if xform_only:
+        lines.append("xform only (GLM has no equivalent): %s." % ", ".join(xform_only))
+        lines.append("")
 
     ctx_any = next(iter(contexts.values()))
     def ctx_all(key):
@@ -345,8 +359,9 @@ def main():
         buffers = "; working buffers 64-byte aligned"
     else:
         buffers = "; working buffers %s bytes past a 64-byte boundary" % offset
-    lines.append("- GLM %s; float; %s seeded inputs per op (seed %s) in blocks of %s%s; medians of %s repetitions"
-                 % (ctx_all("glm_version"), ctx_all("pool_items"), ctx_all("seed"), ctx_all("block_items"), buffers,
+    precision = "float (`<op>_d`: double, the same inputs)" if any(o.endswith("_d") for o in ops) else "float"
+    lines.append("- GLM %s; %s; %s seeded inputs per op (seed %s) in blocks of %s%s; medians of %s repetitions"
+                 % (ctx_all("glm_version"), precision, ctx_all("pool_items"), ctx_all("seed"), ctx_all("block_items"), buffers,
                     "/".join(str(r) for r in reps) or "?"))
     if loads:
         allv = [v for vs in loads.values() for v in vs]
@@ -381,7 +396,7 @@ def main():
                 for impl in IMPLS:
                     if impl not in dis:
                         continue
-                    w, calls = dis[impl].get(op, ("?", []))
+                    w, calls = dis[impl].get(op, ("-" if op in xform_only and impl in GLM_IMPLS else "?", []))
                     cells.append(w + ("; calls " + ", ".join("`%s`" % c for c in calls) if calls else ""))
                 lines.append("| %s | %s |" % (op, " | ".join(cells)))
             lines.append("")
