@@ -37,9 +37,10 @@ template <class T>
 [[nodiscard]] XFORM_HD inline quat<T> exp(const quat<T>& q) noexcept {
     const vec3<T> v = q.vec();
     const T a = length(v);
-    const T s = a > T(0) ? std::sin(a) / a : T(1);  // sin(a)/a, 1 at a == 0 (a NaN v stays NaN)
+    const T sn = std::sin(a), cs = std::cos(a);     // both, so that they fuse into one sincos
+    const T s = a > T(0) ? sn / a : T(1);           // sin(a)/a, 1 at a == 0 (a NaN v stays NaN)
     const T e = std::exp(q.w);
-    return quat<T>(v * (e * s), e * std::cos(a));
+    return quat<T>(v * (e * s), e * cs);
 }
 
 /// The principal quaternion logarithm (atan2(a, w)/a v, ln|q|), a = |v|, |q| from a scaled norm:

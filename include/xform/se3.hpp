@@ -180,10 +180,10 @@ XFORM_HD inline mat3<T> se3_q(const vec3<T>& rho, const axis_angle_sc<T>& e) noe
     const T q2 = t_minus_sin_over_t(t);
     if (t < T(2.5)) {
         const T s = t * t;
-        q1 = t * horner(series_t_minus_sin_over_t3, series_terms<T>(6, 10), s);
+        q1 = t * horner<series_terms<T>(6, 10)>(series_t_minus_sin_over_t3, s);
         if (t >= T(1.5)) q1 = q2 / t;
-        q3 = s * horner(series_se3_d, series_terms<T>(7, 12), s);
-        q4 = t * s * horner(series_se3_e, series_terms<T>(7, 13), s);
+        q3 = s * horner<series_terms<T>(7, 12)>(series_se3_d, s);
+        q4 = t * s * horner<series_terms<T>(7, 13)>(series_se3_e, s);
     } else {
         const T st = std::sin(t), ct = std::cos(t);
         q1 = q2 / t;
@@ -238,7 +238,7 @@ template <class T>
     const detail::jacobian_coefficients<T> k = detail::so3_jacobian_coefficients(e);
     const vec3<T> nr = cross(e.n, xi.linear);
     const vec3<T> t = xi.linear + nr * k.a + cross(e.n, nr) * k.b;  // J_l(phi) rho
-    return {so3::exp(xi.angular), t};
+    return {detail::quat_from_split(xi.angular, e), t};  // bitwise so3::exp(phi)
 }
 
 /// The log map: the twist (J_l(phi)^-1 t, phi) of a rigid transform, phi = so3::log(rotation)
@@ -247,11 +247,10 @@ template <class T>
 /// taken. Assumes a unit rotation; NaN gives NaN.
 template <class T>
 [[nodiscard]] XFORM_HD inline twist<T> log(const rigid<T>& x) noexcept {
-    const vec3<T> phi = so3::log(x.rotation);
-    const detail::axis_angle_sc<T> e = detail::split_rotation_vector(phi);
-    const T c = detail::so3_inverse_jacobian_coefficient(e);
-    const vec3<T> nt = cross(e.n, x.translation);
-    return {x.translation - nt * (T(0.5) * e.theta) + cross(e.n, nt) * c, phi};
+    const detail::log_split<T> l = detail::split_log(x.rotation);  // phi bitwise so3::log
+    const T c = detail::so3_inverse_jacobian_coefficient(l.e);
+    const vec3<T> nt = cross(l.e.n, x.translation);
+    return {x.translation - nt * (T(0.5) * l.e.theta) + cross(l.e.n, nt) * c, l.phi};
 }
 
 /// The adjoint matrix Ad_x = [R, hat(t) R; 0, R] (tangent order linear, angular):

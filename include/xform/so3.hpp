@@ -37,6 +37,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <utility>
 
 #include "angle.hpp"
 #include "mat.hpp"
@@ -47,12 +48,18 @@ XFORM_NAMESPACE_BEGIN
 
 namespace detail {
 
-// Horner evaluation of sum_{k < n} c[k] s^k.
-template <class T, std::size_t N>
-XFORM_HD XFORM_INLINE T horner(const double (&c)[N], std::size_t n, T s) noexcept {
-    T r = static_cast<T>(c[n - 1]);
-    for (std::size_t k = n - 1; k-- > 0;) r = r * s + static_cast<T>(c[k]);
+// Horner evaluation of sum_{k < N} c[k] s^k, unrolled at compile time (the coefficients fold to
+// constants of T).
+template <std::size_t N, class T, std::size_t M, std::size_t... I>
+XFORM_HD XFORM_INLINE T horner_unrolled(const double (&c)[M], T s, std::index_sequence<I...>) noexcept {
+    T r = static_cast<T>(c[N - 1]);
+    ((r = r * s + static_cast<T>(c[N - 2 - I])), ...);
     return r;
+}
+template <std::size_t N, class T, std::size_t M>
+XFORM_HD XFORM_INLINE T horner(const double (&c)[M], T s) noexcept {
+    static_assert(N >= 1 && N <= M, "xform: series length");
+    return horner_unrolled<N>(c, s, std::make_index_sequence<N - 1>{});
 }
 
 // Taylor coefficients, in s = t^2, of (t - sin t)/t^3 = sum (-1)^k s^k / (2k + 3)!.
@@ -77,7 +84,7 @@ template <class T>
 XFORM_HD inline T t_minus_sin_over_t(T t) noexcept {
     if (t < T(1.5)) {
         const T s = t * t;
-        return s * horner(series_t_minus_sin_over_t3, series_terms<T>(6, 10), s);
+        return s * horner<series_terms<T>(6, 10)>(series_t_minus_sin_over_t3, s);
     }
     return (t - std::sin(t)) / t;
 }
@@ -92,9 +99,33 @@ struct axis_angle_sc {
 template <class T>
 XFORM_HD inline axis_angle_sc<T> split_rotation_vector(const vec3<T>& phi) noexcept {
     const T theta = length(phi);
-    if (!(theta > T(0))) return {vec3<T>(), theta, T(0), T(1)};  // 0 (NaN falls through below)
+    if (!(theta > T(0))) return {vec3<T>(), theta, theta * T(0), theta * T(0) + T(1)};  // 0, or NaN
     const T h = theta * T(0.5);
     return {phi / theta, theta, std::sin(h), std::cos(h)};
+}
+
+// exp(phi) from its split, bitwise as `quat_from_rotation_vector` (detail::exp_coefficients).
+template <class T>
+XFORM_HD inline quat<T> quat_from_split(const vec3<T>& phi, const axis_angle_sc<T>& e) noexcept {
+    const T k = e.theta * T(0.5) == T(0) ? T(0.5) : e.sh / e.theta;
+    return quat<T>(phi * k, e.ch);
+}
+
+// The log of q (bitwise as `rotation_vector`) with its unit axis and angle; sh and ch hold
+// |v| and w of the canonical q, proportional to sin(theta/2) and cos(theta/2) (for the ratio).
+template <class T>
+struct log_split {
+    vec3<T> phi;
+    axis_angle_sc<T> e;
+};
+template <class T>
+XFORM_HD inline log_split<T> split_log(const quat<T>& q0) noexcept {
+    const quat<T> q = canonical(q0);
+    const vec3<T> v = q.vec();
+    const T n = length(v);
+    if (n == T(0)) return {vec3<T>(), {vec3<T>(), T(0), T(0), T(1)}};  // as rotation_vector
+    const T theta = T(2) * std::atan2(n, q.w);
+    return {v * (theta / n), {v / n, theta, n, q.w}};
 }
 
 // Left Jacobian coefficients in the unit-axis form J_l = I + a hat(n) + b hat(n)^2:
@@ -112,12 +143,13 @@ XFORM_HD inline jacobian_coefficients<T> so3_jacobian_coefficients(const axis_an
 // The inverse Jacobian coefficient c = 1 - (t/2) cot(t/2) in J_l^-1 = I - (t/2) hat(n) + c hat(n)^2:
 // the series for t < 1.7, the closed form with the half-angle sine and cosine above. Poles at
 // t = 2 pi k, k >= 1.
+// Only the ratio e.ch / e.sh is used (as `split_log` provides).
 template <class T>
 XFORM_HD inline T so3_inverse_jacobian_coefficient(const axis_angle_sc<T>& e) noexcept {
     const T t = e.theta;
     if (t < T(1.7)) {
         const T s = t * t;
-        return s * horner(series_one_minus_half_cot_over_t2, series_terms<T>(8, 15), s);
+        return s * horner<series_terms<T>(8, 15)>(series_one_minus_half_cot_over_t2, s);
     }
     return T(1) - T(0.5) * t * e.ch / e.sh;
 }
@@ -215,9 +247,7 @@ template <class T>
 [[nodiscard]] XFORM_HD inline exp_and_jacobian<T> exp_with_jacobian(const vec3<T>& phi) noexcept {
     const detail::axis_angle_sc<T> e = detail::split_rotation_vector(phi);
     const detail::jacobian_coefficients<T> k = detail::so3_jacobian_coefficients(e);
-    // the quaternion as `quat_from_rotation_vector`: (sin(t/2)/t phi, cos(t/2)); phi = t n
-    const detail::half_angle<T> h = detail::exp_coefficients(e.theta);
-    return {quat<T>(phi * h.k, h.c), detail::identity_plus_axis_terms(e.n, -k.a, k.b)};
+    return {detail::quat_from_split(phi, e), detail::identity_plus_axis_terms(e.n, -k.a, k.b)};
 }
 
 /// A tangent vector and the inverse right Jacobian at it.
@@ -228,11 +258,13 @@ struct log_and_jacobian {
 };
 
 /// `log(x)` and `right_jacobian_inverse(log(x))` together: the tangent vector and the
-/// derivative of the log map in the local frame, log(x exp(d)) ~= log(x) + J_r^-1 d.
+/// derivative of the log map in the local frame, log(x exp(d)) ~= log(x) + J_r^-1 d. The tangent
+/// is bitwise `log(x)`; the matrix takes its axis and angle from the quaternion (no second sine
+/// and cosine), so it agrees with `right_jacobian_inverse(log(x))` to rounding (about 1 eps).
 template <class T>
 [[nodiscard]] XFORM_HD inline log_and_jacobian<T> log_with_jacobian(const quat<T>& x) noexcept {
-    const vec3<T> phi = rotation_vector(x);
-    return {phi, right_jacobian_inverse(phi)};
+    const detail::log_split<T> l = detail::split_log(x);
+    return {l.phi, detail::identity_plus_axis_terms(l.e.n, T(0.5) * l.e.theta, detail::so3_inverse_jacobian_coefficient(l.e))};
 }
 
 /// Right plus: x * exp(tau), the rotation tau (in x's local frame) applied after x's own,
