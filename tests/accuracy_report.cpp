@@ -9,6 +9,7 @@
 #include <string>
 
 #include "euler_accuracy.hpp"
+#include "lie_accuracy.hpp"
 #include "rotation_accuracy.hpp"
 
 namespace {
@@ -40,6 +41,8 @@ std::vector<xt::acc::row> all_rows() {
     std::vector<xt::acc::row> rows = xt::acc::measure_rotation_core<T>();
     const std::vector<xt::acc::row> euler = xt::acc::measure_euler<T>();
     rows.insert(rows.end(), euler.begin(), euler.end());
+    const std::vector<xt::acc::row> lie = xt::acc::measure_lie<T>();
+    rows.insert(rows.end(), lie.begin(), lie.end());
     return rows;
 }
 
@@ -54,7 +57,8 @@ int main(int argc, char** argv) {
           "\n"
           "The measured worst case of every conversion, per input regime, for xform and for GLM 0.9.9.8,\n"
           "in float and in double. This file is generated from the same seeded sweeps that the conformance suite asserts\n"
-          "(tests/test_rotation_accuracy.cpp, tests/test_euler_accuracy.cpp); do not edit it by hand.\n"
+          "(tests/test_rotation_accuracy.cpp, tests/test_euler_accuracy.cpp, tests/test_lie_accuracy.cpp); do not edit it by\n"
+          "hand.\n"
           "\n"
           "Regenerate: `cmake --build build --target accuracy_md` (tests/accuracy_report.cpp writes this file)\n"
           "\n"
@@ -91,6 +95,15 @@ int main(int argc, char** argv) {
           "mat3 -> quat is `quat_cast`, mat3 -> axis-angle is `gtx/matrix_interpolation` `axisAngle`,\n"
           "quat -> mat3 is `mat3_cast`, rotate is `q * v`. Euler angles (tests/support/euler_accuracy.hpp):\n"
           "all 24 orders; GLM's column is its 12 `extractEulerAngle*` extractors and `eulerAngles(quat)`.\n"
+          "Lie tools and quaternion exp / log / pow / sqrt (tests/support/lie_accuracy.hpp): the rotation\n"
+          "core's regimes and axes, plus angles 4 and 2 pi - 0.1 beyond pi (quaternions with w < 0 for log,\n"
+          "pow and sqrt) except for the inverse Jacobians and se3::log (domain up to pi); Jacobians as\n"
+          "`max |J - J_ref| / max(1, max |J_ref|)`; SE(3) twists with |rho| about 1e-3, 1 and 1e3, every other\n"
+          "one perpendicular to the axis (beyond pi, where J_l(phi) rho is ill-conditioned, the translation of\n"
+          "se3::exp is relative to |rho|); quaternions of norm 1, 1 +- 1e-3, 1e-10 and 1e10 (exp: their\n"
+          "logarithms), pow with t in {-1, 1/3, 1/2, 2, 0.1, -0.7}. GLM has no SO(3) or SE(3) Jacobians; its\n"
+          "`glm::log(quat)` (ext/quaternion_exponential.hpp) is the same principal logarithm; its `exp` ignores\n"
+          "w and its `pow` takes the long way for w < 0, so they are not compared.\n"
           "\n"
           "\n"
           "| conversion | metric | bound | regime | float | double | GLM float | GLM double |\n"
