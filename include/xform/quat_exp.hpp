@@ -45,7 +45,9 @@ template <class T>
 
 /// The principal quaternion logarithm (atan2(a, w)/a v, ln|q|), a = |v|, |q| from a scaled norm:
 /// vector part of length in [0, pi]. Right for non-unit q; tiny angles keep their relative
-/// accuracy (v / |q| to first order). A real q = (0, w): (0, ln w) for w > 0, and for w < 0,
+/// accuracy (v / |q| to first order). The scalar part ln|q| is accurate to about 1 eps absolute
+/// (not relative: at |q| = 1 + 1e-3 it is 1e-3 with the error of the rounded |q|, some 500 eps of
+/// itself). A real q = (0, w): (0, ln w) for w > 0, and for w < 0,
 /// where every unit axis is a logarithm, (pi, 0, 0, ln|w|) (the x axis). The zero quaternion
 /// gives (0, 0, 0, -inf); NaN gives NaN.
 template <class T>
