@@ -247,26 +247,6 @@ ld short_half_angle(const Q<T>& q) {
     return std::atan2(xt::length(l.vec()), std::fabs(l.w));
 }
 
-/// Where the half angle atan2(|v|, |w|) is below the smallest normal T: the header's pow then
-/// loses the vector part's relative accuracy when |q|^t is large (a header bug, see
-/// DISABLED_PowOfASubnormalHalfAngleKeepsItsRelativeAccuracy); the vector-part checks leave
-/// these inputs out (whole-quaternion errors stay within bounds there).
-template <class T>
-bool subnormal_half_angle(const Q<T>& q) {
-    const ld h = short_half_angle(q);
-    return h > 0 && h < min_normal<T>();
-}
-
-/// Where the header's log computes atan2(|v|, w)/|v| beyond the largest T (|v| below
-/// pi / max_T with w <= 0, or w tiny too): it returns inf and NaN there (a header bug, see
-/// DISABLED_LogOfATinyVectorPartWithNonPositiveWIsFinite); the sweeps leave these inputs out.
-template <class T>
-bool log_coefficient_overflows(const Q<T>& q) {
-    const lquat l = xt::to_ld(q);
-    const ld a = xt::length(l.vec());
-    return a > 0 && std::atan2(a, l.w) / a > static_cast<ld>(std::numeric_limits<T>::max());
-}
-
 // =================================================================================================
 // exp
 // =================================================================================================
@@ -347,7 +327,6 @@ TYPED_TEST(QuatLog, MatchesThePrincipalLongDoubleLogarithmInEveryRegime) {
     xt::rng r(3);
     worst_case vec, scal;
     for (const auto& c : general_quats<T>(r)) {
-        if (log_coefficient_overflows(c.q)) continue;
         const lquat ref = log_ref(xt::to_ld(c.q));
         const Q<T> l = xform::log(c.q);
         // atan2(|v|, w)/|v| v: relative accuracy at every length, tiny and near pi included.
@@ -365,7 +344,6 @@ TYPED_TEST(QuatLog, VectorPartHasLengthInZeroToPi) {
     xt::rng r(4);
     worst_case beyond_pi;
     for (const auto& c : general_quats<T>(r)) {
-        if (log_coefficient_overflows(c.q)) continue;
         const ld len = xt::length(xt::to_ld(xform::log(c.q).vec()));
         EXPECT_GE(len, 0) << c.label;
         beyond_pi.add((len - pi_ld) / (pi_ld * xt::eps<T>()), [&] { return c.label; });
@@ -431,7 +409,7 @@ TYPED_TEST(QuatPow, MatchesTheLongDoubleShortestPathPowerInEveryRegime) {
             whole.add(rel_err(ref, p), [&] { return c.label + " t " + str(t); });
             // For small angles, sin(t a) v/|v| keeps the vector part's relative accuracy (not
             // where the half angle itself is subnormal: PowOfASubnormalHalfAngleKeepsItsRelativeAccuracy).
-            if (short_half_angle(c.q) <= 0.5L && !subnormal_half_angle(c.q)) vec.add(vec_rel_err(ref, p), [&] { return c.label + " t " + str(t); });
+            if (short_half_angle(c.q) <= 0.5L) vec.add(vec_rel_err(ref, p), [&] { return c.label + " t " + str(t); });
         }
     }
     record_measured(std::string("pow vs long double, ") + type_name<T>() + " (" + whole.where + ")", whole.err);
@@ -606,7 +584,6 @@ TYPED_TEST(QuatExpLogIdentities, ExpOfLogIsQ) {
     xt::rng r(11);
     worst_case whole, vec;
     for (const auto& c : general_quats<T>(r)) {
-        if (log_coefficient_overflows(c.q)) continue;
         const Q<T> l = xform::log(c.q);
         const Q<T> e = xform::exp(l);
         const lquat q = xt::to_ld(c.q);
@@ -666,15 +643,15 @@ TYPED_TEST(QuatExpLogIdentities, ExpOfHalfARotationVectorIsQuatFromRotationVecto
 }
 
 // =================================================================================================
-// Known header defects, found by this suite. Disabled until quat_exp.hpp is fixed: each asserts
-// the documented (or forced) result and fails today; run with --gtest_also_run_disabled_tests.
+// Header defects found by this suite and fixed in quat_exp.hpp: each asserts the documented
+// result on the inputs that failed before the fix.
 // =================================================================================================
 
-TYPED_TEST(QuatLog, DISABLED_LogOfATinyVectorPartWithNonPositiveWIsFinite) {
+TYPED_TEST(QuatLog, LogOfATinyVectorPartWithNonPositiveWIsFinite) {
     using T = TypeParam;
     // atan2(|v|, w)/|v| overflows once |v| < pi/max_T (9.2e-39 float, 1.7e-308 double) with
-    // w <= 0: today v * inf gives inf and 0 * inf NaN, e.g. log((dn, 0, 0, -3)) = (inf, NaN, NaN,
-    // ln 3) instead of (pi, 0, 0, ln 3). Computing (v/|v|) * atan2(|v|, w) stays finite.
+    // w <= 0: v * inf gave inf and 0 * inf NaN, e.g. log((dn, 0, 0, -3)) = (inf, NaN, NaN, ln 3)
+    // instead of (pi, 0, 0, ln 3). (v/|v|) * atan2(|v|, w) stays finite.
     const T dn = std::numeric_limits<T>::denorm_min();
     const T tiny = std::numeric_limits<T>::min() / 4;
     for (const Q<T>& q : {Q<T>::from_xyzw(dn, 0, 0, -3), Q<T>::from_xyzw(0, tiny, 0, -1), Q<T>::from_xyzw(dn, 2 * dn, -3 * dn, -1),
@@ -686,31 +663,31 @@ TYPED_TEST(QuatLog, DISABLED_LogOfATinyVectorPartWithNonPositiveWIsFinite) {
     }
 }
 
-TYPED_TEST(QuatLog, DISABLED_LogOfPositiveInfinityIsRealInfinity) {
+TYPED_TEST(QuatLog, LogOfPositiveInfinityIsRealInfinity) {
     using T = TypeParam;
-    // The header documents (0, ln w) for a real q with w > 0; for w = +inf the vector part is
-    // v * 0 * w = 0 * inf = NaN today: (NaN, NaN, NaN, inf).
+    // The header documents (0, ln w) for a real q with w > 0; for w = +inf the vector part was
+    // v * 0 * w = 0 * inf = NaN: (NaN, NaN, NaN, inf).
     EXPECT_EQ(xform::log(Q<T>(xform::vec3<T>(), xt::inf_v<T>())), Q<T>(xform::vec3<T>(), xt::inf_v<T>()));
 }
 
-TYPED_TEST(QuatSqrt, DISABLED_SqrtOfPositiveInfinityIsPowOfOneHalf) {
+TYPED_TEST(QuatSqrt, SqrtOfPositiveInfinityIsPowOfOneHalf) {
     using T = TypeParam;
-    // sqrt is documented as pow(q, 1/2); pow((0, inf), 0.5) = (0, inf) but sqrt gives
+    // sqrt is documented as pow(q, 1/2); pow((0, inf), 0.5) = (0, inf) but sqrt gave
     // (0, 0, 0, h / sqrt(h)) = inf / inf = NaN.
     const Q<T> q(xform::vec3<T>(), xt::inf_v<T>());
     EXPECT_EQ(xform::pow(q, T(0.5)), q);
     EXPECT_EQ(xform::sqrt(q), q) << xform::sqrt(q);
 }
 
-TYPED_TEST(QuatPow, DISABLED_PowOfASubnormalHalfAngleKeepsItsRelativeAccuracy) {
+TYPED_TEST(QuatPow, PowOfASubnormalHalfAngleKeepsItsRelativeAccuracy) {
     using T = TypeParam;
     // With the half angle |v|/w below the smallest normal T, atan2(|v|, w) is subnormal and keeps
-    // only a few bits, and |q|^t / |v| scales it back into a normal vector part. Measured today:
+    // only a few bits, and |q|^t / |v| scaled it back into a normal vector part. Measured before:
     // q = (|q| h, 0, 0, |q|), |q| = 1e10 or 1e5, t = 1, 1.7, 3: the vector part of pow(q, t) is
     // off by 45 to 73 eps at h = 1e-40 and by up to 1.6e5 eps (2%) at h = 1e-44 (float); 14 to
     // 26 eps at h = 1e-310 and up to 5.3e13 eps (1.2%) at h = 1e-322 (double); pow(q, 1) != q
-    // included. Taking sin(t alpha)/|v| as t (sin(t alpha)/(t alpha)) (alpha/|v|), with
-    // alpha/|v| = 1/w when alpha is tiny, would keep it.
+    // included. Fixed by taking sin(t alpha)/|v| as t (sin(t alpha)/(t alpha)) (alpha/|v|), with
+    // alpha/|v| = 1/w when alpha is subnormal.
     const bool f = std::is_same_v<T, float>;
     worst_case w;
     for (const ld h : {f ? 1e-40L : 1e-310L, f ? 1e-44L : 1e-322L})

@@ -55,9 +55,15 @@ template <class T>
     const vec3<T> v = q.vec();
     const T a = length(v);
     const T ln = std::log(length(q.xyzw()));
-    if (a > T(0)) return quat<T>(v * (std::atan2(a, q.w) / a), ln);
+    if (a > T(0)) {
+        const T th = std::atan2(a, q.w);
+        const T k = th / a;
+        // th / a overflows for a below pi / max (tiny v, w <= 0): then the unit axis (rescaled, exact
+        // for denormal v) times th
+        return quat<T>(k <= std::numeric_limits<T>::max() ? v * k : normalize(v) * th, ln);
+    }
     if (q.w < T(0)) return quat<T>(vec3<T>(pi_v<T>, T(0), T(0)), ln);
-    return quat<T>(v * T(0) * q.w, ln);  // (0, ln w); NaN in w or v propagates
+    return quat<T>(v * T(0), ln);  // (0, ln w), w = +inf included; NaN in v or w propagates
 }
 
 /// The power q^t along the shortest path: |q|^t (sin(t alpha) v/a, cos(t alpha)) with q's sign
@@ -72,19 +78,28 @@ template <class T>
     const T a = length(v);
     const T m = std::pow(length(c.xyzw()), t);
     if (!(a > T(0))) return quat<T>(v * T(0) * t, m);  // real q: (0, |q|^t); NaN propagates
-    const T phi = t * std::atan2(a, c.w);
+    const T alpha = std::atan2(a, c.w);
+    const T phi = t * alpha;
+    if (alpha < std::numeric_limits<T>::min()) {
+        // a subnormal half angle keeps few bits: sin(t alpha) / a = t sinc(t alpha) alpha / a with
+        // alpha / a = 1 / w (alpha is that tiny only for a << w)
+        const T sinc = phi == T(0) ? T(1) : std::sin(phi) / phi;
+        return quat<T>(v * (m * sinc * t / c.w), m * std::cos(phi));
+    }
     return quat<T>(v * (m * std::sin(phi) / a), m * std::cos(phi));
 }
 
 /// The square root along the shortest path, pow(q, 1/2) without trigonometry:
 /// (v/2, h) / sqrt(h) with h = (|q| + |w|)/2 and q's sign chosen so that w >= 0. sqrt(q)^2 is q
 /// when w >= 0 and -q when w < 0, the same rotation (so for unit q the rotation by half q's
-/// angle, at most pi/2). Within 2 eps. The zero quaternion gives zero; NaN gives NaN.
+/// angle, at most pi/2). Within 2 eps. The zero quaternion gives zero; an infinite component
+/// gives pow(q, 1/2); NaN gives NaN.
 template <class T>
 [[nodiscard]] XFORM_HD inline quat<T> sqrt(const quat<T>& q) noexcept {
     const quat<T> c = q.w < T(0) ? -q : q;
     const T h = T(0.5) * length(c.xyzw()) + T(0.5) * c.w;
     if (h == T(0)) return quat<T>::zero();
+    if (!(h < std::numeric_limits<T>::infinity())) return pow(q, T(0.5));  // infinite (or NaN) q
     const T r = std::sqrt(h);
     return quat<T>(c.vec() * (T(0.5) / r), h / r);
 }
