@@ -444,11 +444,10 @@ TYPED_TEST(So3, TinyAndDenormalPhiGiveIPlusHalfHatPhi) {
     }
 }
 
-// The same for J_l's +hat(phi)/2 term. The coefficient (1 - cos t)/t is computed as 2 sin^2(t/2)/t,
-// whose square underflows below t ~ 2 sqrt(min) (float 2e-19, double 3e-154): the header's
-// "nothing underflows" does not hold for it, and J_l(1e-30) in float is exactly I (off-diagonal
-// entries 0 instead of +-phi_i / 2). Reported; enable when the header computes 2 sh (sh / t).
-TYPED_TEST(So3, DISABLED_TinyAndDenormalPhiKeepTheHalfHatPhiTermOfTheLeftJacobian) {
+// The same for J_l's +hat(phi)/2 term. The coefficient (1 - cos t)/t was computed as
+// 2 sin^2(t/2)/t, whose square underflowed below t ~ 2 sqrt(min) (float 2e-19, double 3e-154):
+// J_l(1e-30) in float was exactly I. The header now computes 2 sh (sh / t).
+TYPED_TEST(So3, TinyAndDenormalPhiKeepTheHalfHatPhiTermOfTheLeftJacobian) {
     using T = TypeParam;
     const T dn = std::numeric_limits<T>::denorm_min();
     for (const xform::vec3<T> p : {xform::vec3<T>(T(1e-30), T(-2e-30), T(3e-30)), xform::vec3<T>(dn * 64, -dn * 128, dn * 32),

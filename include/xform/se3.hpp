@@ -231,7 +231,7 @@ template <class T>
 
 /// The exponential map: the rigid transform (exp(phi), J_l(phi) rho) of the twist (rho, phi),
 /// the screw motion of unit duration. Exact at phi == 0 (a pure translation by rho); finite for
-/// every finite twist; NaN gives NaN.
+/// every finite twist; NaN gives NaN, and so does an infinite component (inf * 0 in the V matrix).
 template <class T>
 [[nodiscard]] XFORM_HD inline rigid<T> exp(const twist<T>& xi) noexcept {
     const detail::axis_angle_sc<T> e = detail::split_rotation_vector(xi.angular);

@@ -139,7 +139,7 @@ struct jacobian_coefficients {
 template <class T>
 XFORM_HD inline jacobian_coefficients<T> so3_jacobian_coefficients(const axis_angle_sc<T>& e) noexcept {
     if (e.theta == T(0)) return {T(0), T(0)};
-    return {T(2) * e.sh * e.sh / e.theta, t_minus_sin_over_t(e.theta)};
+    return {T(2) * e.sh * (e.sh / e.theta), t_minus_sin_over_t(e.theta)};  // sh * sh would underflow for tiny t
 }
 
 // The inverse Jacobian coefficient c = 1 - (t/2) cot(t/2) in J_l^-1 = I - (t/2) hat(n) + c hat(n)^2:
@@ -171,7 +171,8 @@ XFORM_HD inline mat3<T> identity_plus_axis_terms(const vec3<T>& n, T a, T b) noe
 namespace so3 {
 
 /// The exponential map: the unit quaternion of the rotation vector phi (`quat_from_rotation_vector`,
-/// rotation.hpp): within 1.1 eps of the reference in every regime, any angle.
+/// rotation.hpp): within 1.1 eps of the reference for angles up to pi, tiny and denormal ones
+/// included; beyond pi the rounding of |phi| adds about |phi|/4 eps (5 eps at 20 rad).
 template <class T>
 [[nodiscard]] XFORM_HD inline quat<T> exp(const vec3<T>& phi) noexcept {
     return quat_from_rotation_vector(phi);
@@ -244,7 +245,8 @@ struct exp_and_jacobian {
 };
 
 /// `exp(phi)` and `right_jacobian(phi)` together (one sin and cos of phi's half angle):
-/// bitwise the same rotation as `exp` and the same matrix as `right_jacobian`.
+/// bitwise the same rotation as `exp` and the same matrix as `right_jacobian` (unless a compiler
+/// contracts the two call sites into multiply-adds differently: then within 2 eps).
 template <class T>
 [[nodiscard]] XFORM_HD inline exp_and_jacobian<T> exp_with_jacobian(const vec3<T>& phi) noexcept {
     const detail::axis_angle_sc<T> e = detail::split_rotation_vector(phi);
@@ -262,7 +264,8 @@ struct log_and_jacobian {
 /// `log(x)` and `right_jacobian_inverse(log(x))` together: the tangent vector and the
 /// derivative of the log map in the local frame, log(x exp(d)) ~= log(x) + J_r^-1 d. The tangent
 /// is bitwise `log(x)`; the matrix takes its axis and angle from the quaternion (no second sine
-/// and cosine), so it agrees with `right_jacobian_inverse(log(x))` to rounding (about 1 eps).
+/// and cosine), so it agrees with `right_jacobian_inverse(log(x))` to rounding (within 3 eps of
+/// the matrix's scale; each is within 2.6 eps of the exact one).
 template <class T>
 [[nodiscard]] XFORM_HD inline log_and_jacobian<T> log_with_jacobian(const quat<T>& x) noexcept {
     const detail::log_split<T> l = detail::split_log(x);
@@ -370,7 +373,8 @@ XFORM_HD inline void unwrap(vec3<T>* r, std::size_t count) noexcept {
 }
 
 /// Interpolation in the exponential map (slide 24): exp((1 - t) r0 + t r1') with r1' the
-/// equivalent of r1 nearest to r0, so the blend never crosses a 2 pi shell. For rotation vectors
+/// equivalent of r1 nearest to r0, so that with r0 in the pi-ball (a log) |r1'| <= 2 pi and the
+/// blend stays inside the 2 pi ball, away from the singular shell. For rotation vectors
 /// about one axis it is slerp; for others it is not a geodesic and its angular speed is not
 /// constant (slerp is), but it is smooth, cheap to differentiate, and extends to blending many
 /// rotations by weights. Exactly exp(r0) at t = 0 and exp(r1') (the rotation of r1) at t = 1.

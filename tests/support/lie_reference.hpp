@@ -5,10 +5,11 @@
 // library uses), their coefficients evaluated by long double Taylor series to convergence below
 // t = 1 (or 1.5) and by the closed forms above, where long double's 11 extra bits leave at most a
 // few hundredths of a double eps of cancellation. The finite differences are central differences
-// with one Richardson step (error O(h^4)): with h = 1e-4 their error is about 1e-15 relative in
-// long double for generic angles: far below float eps, but not below double eps, so a double
-// Jacobian is asserted against the closed-form reference and the reference against the finite
-// differences (tests/test_so3.cpp, test_se3.cpp).
+// with one Richardson step (error O(h^4) plus rounding / h): with h = 3e-4 (SO(3)) or 1e-3
+// (SE(3)) their error is a few 1e-15 in long double (up to 22 and 7.5 double eps measured), far
+// below float eps but not below double eps, so a double Jacobian is asserted against the
+// closed-form reference and the reference against the finite differences (tests/test_so3.cpp,
+// test_se3.cpp). At h = 1e-4 rounding dominates (45 double eps for SE(3)).
 #ifndef XFORM_TEST_LIE_REFERENCE_HPP
 #define XFORM_TEST_LIE_REFERENCE_HPP
 
