@@ -49,6 +49,7 @@
 #include "quat_exp.hpp"
 #include "so3.hpp"
 #include "se3.hpp"
+#include "dual_quat.hpp"
 #include "io.hpp"
 
 #endif // XFORM_XFORM_HPP
