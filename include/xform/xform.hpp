@@ -50,6 +50,8 @@
 #include "so3.hpp"
 #include "se3.hpp"
 #include "dual_quat.hpp"
+#include "average.hpp"
+#include "random.hpp"
 #include "io.hpp"
 
 #endif // XFORM_XFORM_HPP
