@@ -1,5 +1,6 @@
 // xform: frames. Rotations from bases and from an aimed axis plus a hint, the right-handed
-// look-at view matrix and look rotation, and the nearest rotation to a general 3x3 matrix: the
+// look-at view matrix and look rotation, the rotation of least angle taking one direction to
+// another (rotation_between), and the nearest rotation to a general 3x3 matrix: the
 // polar factor by Newton's iteration (Higham 1986), a 3x3 SVD by one-sided Jacobi (Hestenes
 // 1958), the polar decomposition, and Gram-Schmidt orthonormalization for comparison.
 //
@@ -20,9 +21,11 @@
 // never gives NaN.
 //
 // Accuracy (measured against long double, see tests/test_frame.cpp): orthogonality of every
-// rotation returned, max |(R^T R - I)_ij|, within 1.5 eps (3 demanded); nearest_rotation within
-// 1 eps times its condition number 2 sigma_1 / (sigma_2 + sigma_3) of the long double nearest
-// rotation, and nearest_rotation_svd within 1.6 eps times it of nearest_rotation.
+// rotation returned, max |(R^T R - I)_ij|, within 1.5 eps (1.6 for mat3_rotation_between; 3
+// demanded); nearest_rotation within 1 eps times its condition number 2 sigma_1 / (sigma_2 +
+// sigma_3) of the long double nearest rotation, and nearest_rotation_svd within 1.6 eps times it
+// of nearest_rotation; rotation_between (tests/test_rotation_between.cpp) maps a within 3.1 eps
+// of b with |1 - |q|| within 1.6 eps in every regime, near-antiparallel included.
 #ifndef XFORM_FRAME_HPP
 #define XFORM_FRAME_HPP
 
@@ -501,6 +504,101 @@ template <class T>
     c2 = c2 - r[1] * dot(r[1], c2);
     r[2] = length(c2) > tol * length(m[2]) ? normalize(c2) : cross(r[0], r[1]);
     return r;
+}
+
+// ---- rotation between two directions ------------------------------------------------------------
+
+namespace detail {
+
+// v * 2^-k, exact, with k chosen so that the largest |component| lies in [1, 2) (components far
+// below the largest may lose bits to underflow, below eps of it). Precondition: v finite, not zero.
+template <class T>
+XFORM_HD inline vec3<T> frame_scale_pow2_vec(const vec3<T>& v) noexcept {
+    vec3<T> n = v;
+    int k = std::ilogb(max_abs(v));
+    if (k < std::numeric_limits<T>::min_exponent - 1) {  // subnormal: 2^-k is not representable
+        n = n * std::ldexp(T(1), std::numeric_limits<T>::digits);
+        k += std::numeric_limits<T>::digits;
+    }
+    return n * std::ldexp(T(1), -k);
+}
+
+// rotation_between for a and b whose squared lengths aa, bb and their product aa * bb neither
+// under- nor overflow. With c = a x b made perpendicular to a and b (projected out twice: its
+// rounding, eps |a| |b|, is mostly along a and b when a and b are nearly parallel or antiparallel),
+// s = |c|, d = a . b and r = sqrt(s^2 + d^2) = |a| |b|, the half-angle quaternion of the rotation
+// by theta = atan2(s, d) about c / s is (c, r + d) / |(c, r + d)|; for d < 0, where r + d cancels,
+// the same quaternion is (c / s (r - d), s) / |(c / s (r - d), s)| (multiply by (r - d) / s and use
+// (r + d)(r - d) = s^2). Neither form loses accuracy in its range, and they agree at d = 0.
+template <class T>
+XFORM_HD inline quat<T> rotation_between_scaled(const vec3<T>& a, const vec3<T>& b, T aa, T bb) noexcept {
+    vec3<T> c = cross(a, b);
+    for (int k = 0; k < 2; ++k) {
+        c = c - a * (dot(a, c) / aa);
+        c = c - b * (dot(b, c) / bb);
+    }
+    const T d = dot(a, b);
+    const T s = length(c);
+    const T r = std::sqrt(s * s + d * d);
+    if (d >= T(0)) {
+        if (s == T(0)) return quat<T>();  // parallel: the identity, exactly
+        return normalize(quat<T>(c, r + d));
+    }
+    if (s == T(0)) return quat<T>(frame_any_perpendicular(normalize(a)), T(0));  // antiparallel
+    return normalize(quat<T>((c / s) * (r - d), s));
+}
+
+// The rare path of rotation_between: NaN or infinity, a zero, tiny or huge vector.
+template <class T>
+XFORM_HD XFORM_COLD quat<T> rotation_between_rescaled(const vec3<T>& a, const vec3<T>& b) noexcept {
+    const T nan = std::numeric_limits<T>::quiet_NaN();
+    if (!is_finite(a) || !is_finite(b)) return quat<T>(vec3<T>(nan), nan);
+    if (max_abs(a) == T(0) || max_abs(b) == T(0)) return quat<T>();
+    const vec3<T> as = frame_scale_pow2_vec(a), bs = frame_scale_pow2_vec(b);
+    return rotation_between_scaled(as, bs, dot(as, as), dot(bs, bs));
+}
+
+} // namespace detail
+
+/// The unit quaternion (w >= 0) of the rotation of least angle taking the direction of `a` to the
+/// direction of `b` (neither needs to be unit): the rotation by theta = atan2(|a x b|, a . b) in
+/// [0, pi] about a x b, with the axis made perpendicular to a and b (twice) and the half-angle
+/// quaternion formed without trigonometry: (c, |a||b| + a . b), normalized, for a . b >= 0, and
+/// (c_hat (|a||b| - a . b), |c|), normalized, for a . b < 0, so that neither 1 + cos(theta) near
+/// antiparallel nor the direction of the rounded a x b near parallel and antiparallel costs
+/// accuracy (unlike GLM's rotation, which forms sqrt(2 (1 + a . b)): see docs/glm.md). Measured
+/// against long double (tests/test_rotation_between.cpp, GCC and Clang, with and without FMA):
+/// the image of a_hat within 3.1 eps of b_hat (4 demanded), |1 - |q|| within 1.6 eps (2
+/// demanded) and the angle within 2.5 eps of atan2(|a x b|, a . b), in every regime: generic,
+/// parallel, antiparallel and 1e-3 ... 1e-12 rad from either, magnitudes from denormal to near
+/// overflow, in any mix (tiny and huge inputs are first scaled by powers of two, exactly).
+/// Scale-free: rotation_between(k a, m b) == rotation_between(a, b) for k, m > 0 (bit for bit for
+/// powers of two when no under- or overflow is near). Edges: a x b exactly zero (after the
+/// projections) with a . b > 0 (parallel) gives the identity exactly; with a . b < 0 (exactly
+/// antiparallel) the rotation by pi about the unit vector perpendicular to a built from the
+/// coordinate axis least aligned with a (the first of x, y, z on ties) made perpendicular to a, so
+/// a = +-x gives (0, 1, 0, 0) (pi about +y) and a = +-y or +-z gives (1, 0, 0, 0) (pi about +x).
+/// Where FMA contraction leaves a rounding-level a x b for exactly (anti)parallel input, the
+/// result is instead a rotation within the bounds above (about a perpendicular axis given by the
+/// rounding, when antiparallel). a or b zero gives the identity. A NaN or infinite component in
+/// either gives NaN in every component.
+template <class T>
+[[nodiscard]] XFORM_HD inline quat<T> rotation_between(const vec3<T>& a, const vec3<T>& b) noexcept {
+    const T aa = dot(a, a), bb = dot(b, b);
+    if (detail::sq_norm_safe(aa) && detail::sq_norm_safe(bb) && detail::sq_norm_safe(aa * bb))
+        return detail::rotation_between_scaled(a, b, aa, bb);
+    return detail::rotation_between_rescaled(a, b);
+}
+
+/// The rotation matrix of `rotation_between(a, b)`: to_mat3 of it, with one Newton-Schulz step
+/// that brings its orthogonality (4 eps from to_mat3 alone) down to that of the other rotations
+/// this header returns (1.6 eps measured); the image of a_hat within 2.9 eps of b_hat. Same
+/// edges: the identity for parallel or zero input,
+/// pi about the documented perpendicular for exactly antiparallel input, NaN for a NaN or infinite
+/// component.
+template <class T>
+[[nodiscard]] XFORM_HD inline mat3<T> mat3_rotation_between(const vec3<T>& a, const vec3<T>& b) noexcept {
+    return detail::frame_polish_orthogonal(to_mat3(rotation_between(a, b)));
 }
 
 XFORM_NAMESPACE_END
