@@ -52,6 +52,7 @@
 #include "dual_quat.hpp"
 #include "average.hpp"
 #include "random.hpp"
+#include "swing_twist.hpp"
 #include "io.hpp"
 
 #endif // XFORM_XFORM_HPP
