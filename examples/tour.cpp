@@ -1,7 +1,9 @@
 // The README's API tour, compiled and run by ctest (example.tour): every snippet in the
 // README's "API tour" section is here, and each checks what the README says it does.
 #include <cstdio>
+#include <cmath>
 #include <cstdlib>
+#include <random>
 
 #include <xform/xform.hpp>
 
@@ -101,6 +103,25 @@ int main() {
           "x exp(xi) x^-1 == exp(Ad_x xi)");
     check(same_rotation(exp(quatd::pure(phi / 2.0)), so3::exp(phi)), "quaternion exp of phi/2 is the rotation exp(phi)");
     check(same_rotation(pow(r, 0.5) * pow(r, 0.5), r) && same_rotation(sqrt(r), pow(r, 0.5)), "pow and sqrt: half the rotation");
+
+    // --- Construction, averaging, dual quaternions -----------------------------------------
+    const quatd xy = rotation_between(vec3d::unit_x(), vec3d(0, 2, 0));
+    check(approx_equal(rotate(xy, vec3d::unit_x()), vec3d::unit_y()), "rotation_between takes x to y");
+    const quatd rz = quat_from_axis_angle(vec3d::unit_z(), 0.7), rx = quat_from_axis_angle(vec3d::unit_x(), 0.4);
+    const swing_twist<double> st = swing_twist_decomposition(rx * rz, vec3d::unit_z());
+    check(same_rotation(st.swing * st.twist, rx * rz) && same_rotation(st.twist, rz) && std::abs(twist_angle(rx * rz, vec3d::unit_z()) - 0.7) < 1e-15,
+          "swing * twist == q, the twist about the axis");
+    const quatd pair[2] = {rz, rx};
+    const double weights[2] = {1, 1};
+    const mean_rotation_result<double> mean = mean_rotation(pair, weights, 2);
+    check(mean.ok() && same_rotation(mean.mean, slerp(rz, rx, 0.5)), "the mean of two is slerp halfway");
+    std::mt19937_64 gen(7);
+    const quatd random = random_rotation<double>(gen);
+    check(std::abs(norm(random) - 1) < 1e-15, "random rotations are unit quaternions");
+    const dual_quatd dq = to_dual_quat(pose);
+    check(approx_equal(transform_point(dq, v), transform_point(pose, v)), "a dual quaternion moves points as its rigid transform");
+    check(approx_equal(to_rigid(sclerp(dq, dq * to_dual_quat(rigid<double>{rz, vec3d(1, 0, 0)}), 1.0)), pose * rigid<double>{rz, vec3d(1, 0, 0)}),
+          "sclerp ends at the second transform");
 
     std::printf("%s\n", failures ? "tour: FAILED" : "tour: all claims hold");
     return failures ? EXIT_FAILURE : EXIT_SUCCESS;
