@@ -53,6 +53,7 @@
 #include "average.hpp"
 #include "random.hpp"
 #include "swing_twist.hpp"
+#include "spline.hpp"
 #include "io.hpp"
 
 #endif // XFORM_XFORM_HPP
