@@ -123,6 +123,18 @@ int main() {
     check(approx_equal(to_rigid(sclerp(dq, dq * to_dual_quat(rigid<double>{rz, vec3d(1, 0, 0)}), 1.0)), pose * rigid<double>{rz, vec3d(1, 0, 0)}),
           "sclerp ends at the second transform");
 
+    const double times[3] = {0, 1, 2.5};
+    const quatd keys[3] = {quatd::identity(), rz, rx * rz};
+    rotation_spline_segment<double> segs[2];
+    rotation_spline_scratch<double> scratch[3];
+    check(build_rotation_spline(times, keys, 3, segs, scratch) == spline_status::ok, "a C2 spline through three timed keys");
+    const rotation_spline_sample<double> at_key = evaluate(segs, 2, 1.0);
+    check(same_rotation(at_key.rotation, rz), "the spline passes through its keys");
+    const rotation_spline_sample<double> before = evaluate(segs, 2, 1.0 - 1e-9), after = evaluate(segs, 2, 1.0 + 1e-9);
+    check(length(before.angular_acceleration - after.angular_acceleration) < 1e-6, "angular acceleration is continuous at a key");
+    const quatd s0 = squad_intermediate(keys[0], keys[0], keys[1]), s1 = squad_intermediate(keys[0], keys[1], keys[2]);
+    check(same_rotation(squad(keys[0], s0, s1, keys[1], 1.0), keys[1]), "squad ends at its key");
+
     std::printf("%s\n", failures ? "tour: FAILED" : "tour: all claims hold");
     return failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }
