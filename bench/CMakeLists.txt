@@ -52,6 +52,15 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/include/xform/so3.hpp AND EXISTS ${PROJECT_SOURC
     list(APPEND _xform_bench_sources bench_lie.cpp)
     set(_xform_bench_has_lie 1)
 endif()
+set(_xform_bench_has_interpolate 0)
+if(EXISTS ${PROJECT_SOURCE_DIR}/include/xform/interpolate.hpp AND EXISTS ${PROJECT_SOURCE_DIR}/include/xform/dual_quat.hpp)
+    list(APPEND _xform_bench_sources bench_interpolate.cpp)
+    set(_xform_bench_has_interpolate 1)
+endif()
+set(_xform_bench_has_spline 0)
+if(_xform_bench_has_interpolate AND EXISTS ${PROJECT_SOURCE_DIR}/include/xform/spline.hpp)
+    set(_xform_bench_has_spline 1)
+endif()
 
 # GLM_ENABLE_EXPERIMENTAL (for gtx/euler_angles.hpp: eulerAngleX/Y/Z/XYZ, extractEulerAngleXYZ)
 # in every binary and translation unit alike; it enables headers and changes no type.
@@ -64,7 +73,9 @@ function(xform_add_benchmark name impl)
                                XFORM_BENCH_HAS_ROTATION=${_xform_bench_has_rotation}
                                XFORM_BENCH_HAS_TRANSFORMS=${_xform_bench_has_transforms}
                                XFORM_BENCH_HAS_EULER=${_xform_bench_has_euler}
-                               XFORM_BENCH_HAS_LIE=${_xform_bench_has_lie})
+                               XFORM_BENCH_HAS_LIE=${_xform_bench_has_lie}
+                               XFORM_BENCH_HAS_INTERPOLATE=${_xform_bench_has_interpolate}
+                               XFORM_BENCH_HAS_SPLINE=${_xform_bench_has_spline})
 endfunction()
 
 xform_add_benchmark(bench_xform XFORM)

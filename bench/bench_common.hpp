@@ -743,6 +743,7 @@ void register_rotation();
 void register_transforms();
 void register_euler();
 void register_lie();
+void register_interpolate();
 /// Context printed with the results (compiler, flags, CPU, implementation, seed...).
 void add_context();
 

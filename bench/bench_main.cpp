@@ -143,6 +143,9 @@ int main(int argc, char** argv) {
 #if XFORM_BENCH_HAS_LIE
     bench::register_lie();
 #endif
+#if XFORM_BENCH_HAS_INTERPOLATE
+    bench::register_interpolate();
+#endif
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     benchmark::RunSpecifiedBenchmarks();
