@@ -405,7 +405,10 @@ TYPED_TEST(DualQuat, ProductIsRigidComposition) {
         w_unit.add(std::fmax(unit_real_error(p), dual_norm_error(p) / sc) / xt::eps<T>(), [&] { return str(i); });
         xform::dual_quat<T> c = qa;
         c *= qb;
-        EXPECT_EQ(c, p);
+        // the same product; bitwise unless the two (force-inlined) call sites contract into
+        // multiply-adds differently
+        for (int k = 0; k < 8; ++k)
+            EXPECT_LE(std::fabs(static_cast<ld>(c.data()[k]) - static_cast<ld>(p.data()[k])), 2 * xt::eps<T>() * sc) << k;
     }
     check<T>("a * b rotation vs long double a(b(x))", w_rot, 2.25);  // GCC 1.73 / 1.97, Clang 1.89 / 1.90
     check<T>("a * b translation vs long double, / max(1, |ta| + |tb|)", w_t, 1.5);  // GCC 1.25 / 1.28, Clang 1.16 / 1.28

@@ -222,7 +222,7 @@ template <class T>
 /// translation within 1.3 eps of max(1, |t_a| + |t_b|)). Not renormalized (drift of up to about
 /// 1 eps per product, some 3e3 eps after 1e4 products; see `normalize`). NaN gives NaN.
 template <class T>
-[[nodiscard]] XFORM_HD constexpr dual_quat<T> operator*(const dual_quat<T>& a, const dual_quat<T>& b) noexcept {
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr dual_quat<T> operator*(const dual_quat<T>& a, const dual_quat<T>& b) noexcept {
     return {a.real * b.real, a.real * b.dual + a.dual * b.real};
 }
 template <class T>

@@ -533,19 +533,23 @@ XFORM_HD inline vec3<T> frame_scale_pow2_vec(const vec3<T>& v) noexcept {
 template <class T>
 XFORM_HD inline quat<T> rotation_between_scaled(const vec3<T>& a, const vec3<T>& b, T aa, T bb) noexcept {
     vec3<T> c = cross(a, b);
+    const T ia = T(1) / aa, ib = T(1) / bb;
     for (int k = 0; k < 2; ++k) {
-        c = c - a * (dot(a, c) / aa);
-        c = c - b * (dot(b, c) / bb);
+        c = c - a * (dot(a, c) * ia);
+        c = c - b * (dot(b, c) * ib);
     }
     const T d = dot(a, b);
-    const T s = length(c);
-    const T r = std::sqrt(s * s + d * d);
-    if (d >= T(0)) {
-        if (s == T(0)) return quat<T>();  // parallel: the identity, exactly
-        return normalize(quat<T>(c, r + d));
+    const T cc = dot(c, c);  // |a x b|^2, safe: at most aa * bb
+    if (cc == T(0)) {
+        if (d >= T(0)) return quat<T>();                                   // parallel: the identity, exactly
+        return quat<T>(frame_any_perpendicular(normalize(a)), T(0));       // antiparallel
     }
-    if (s == T(0)) return quat<T>(frame_any_perpendicular(normalize(a)), T(0));  // antiparallel
-    return normalize(quat<T>((c / s) * (r - d), s));
+    // The half-angle quaternion is proportional to (c, r + d), r = |a||b| = sqrt(cc + d^2); for
+    // d < 0, where r + d cancels, to (c (r - d), cc), the same since (r + d)(r - d) = cc. With
+    // u = r + |d| both are (c k, w): selects, no branch on the sign of d (random signs mispredict).
+    const T u = std::sqrt(cc + d * d) + std::fabs(d);
+    const bool neg = d < T(0);
+    return normalize(quat<T>(c * (neg ? u : T(1)), neg ? cc : u));
 }
 
 // The rare path of rotation_between: NaN or infinity, a zero, tiny or huge vector.
