@@ -9,7 +9,7 @@
 # libbenchmark-dev python3 binutils, and clang-16 for --cxx clang++-16), as root or through sudo.
 # Output: the table on stdout and in <build dir>/bench_table.md; the raw results (Google Benchmark
 # JSON, one file per op and implementation) and console logs in <build dir>/results/.
-# A full run (48 ops, 12 of them xform only) takes about 2 minutes on two cores when the binaries
+# A full run (68 ops, 16 of them xform only) takes about 3 minutes on two cores when the binaries
 # are built (3-4 minutes with a rebuild).
 #
 # Options:
