@@ -24,6 +24,7 @@
 // So GLM's two shear extensions name the same matrix oppositely: transform2's shearX2D shears x
 // by y, matrix_transform_2d's shearX shears y by x (as does shearX3D, in y and z).
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <type_traits>
 #include <utility>
@@ -453,7 +454,15 @@ TYPED_TEST(Affine, H2dTranslateScaleRotateAreMTimesTheBuilders) {
         const xform::mat3<T> m = xform::linear_part(random_mat4<T>(r));
         const xform::vec2<T> v(static_cast<T>(r.uniform(-5, 5)), static_cast<T>(r.uniform(-5, 5)));
         const T a = static_cast<T>(r.uniform(-4, 4));
-        EXPECT_TRUE(xform::approx_equal(xform::h2d::translate(m, v), m * xform::h2d::translation(v), 1));
+        // The same sums m0 v.x + m1 v.y + m2 at two call sites: bitwise equal, unless the compiler
+        // contracts them differently: a product fused into the first sum, then 2 roundings, 2.5 eps
+        // of each row's sum |terms| (measured 1.98 with one side fully contracted, the other not).
+        std::array<xt::ld, 9> scale{};  // columns 0 and 1 are copied, exactly
+        for (int rr = 0; rr < 3; ++rr)
+            scale[static_cast<std::size_t>(6 + rr)] = std::fabs(static_cast<xt::ld>(m[0][rr]) * static_cast<xt::ld>(v.x)) +
+                                                      std::fabs(static_cast<xt::ld>(m[1][rr]) * static_cast<xt::ld>(v.y)) +
+                                                      std::fabs(static_cast<xt::ld>(m[2][rr]));
+        XT_EXPECT_EQ_UP_TO_FMA(T, xform::h2d::translate(m, v), m * xform::h2d::translation(v), scale, 2.5);
         EXPECT_EQ(xform::h2d::scale(m, v), m * xform::h2d::scaling(v));
         EXPECT_TRUE(xform::approx_equal(xform::h2d::rotate(m, a), m * xform::h2d::rotation(a), 2));
     }

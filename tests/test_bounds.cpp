@@ -7,8 +7,9 @@
 // Tolerances are in units of the type's epsilon, relative to the magnitude of the terms summed
 // (Higham, "Accuracy and Stability of Numerical Algorithms", 3.1: a sum of n rounded products is
 // within n/2 eps of the sum of their absolute values). Where the test compares xform against
-// itself (the box of float-transformed corners), it is exact, unless the compiler may contract
-// transform_point into fused multiply-adds (__FMA__), where both are within 2 eps of exact.
+// itself (the box of float-transformed corners, project_box against project_box_clipped), it is
+// exact, unless the compiler may contract either side into fused multiply-adds (xt::kMayFuse),
+// where the two differ by a few eps of the terms' scale (XT_EXPECT_EQ_UP_TO_FMA).
 #include <xform/bounds.hpp>
 
 #include <algorithm>
@@ -29,12 +30,6 @@ namespace {
 
 using xt::ld;
 using xt::type_name;
-
-#if defined(__FMA__) || defined(__FP_FAST_FMA) || defined(__FP_FAST_FMAF)
-constexpr bool kMayFuse = true;  // transform_point may be contracted: compare within tolerance
-#else
-constexpr bool kMayFuse = false;  // every face is bitwise the coordinate of a float corner
-#endif
 
 template <class T>
 constexpr T inf_v = std::numeric_limits<T>::infinity();
@@ -277,6 +272,11 @@ ld expect_box_near(const B& got, const lbox& ref, ld bound, const std::string& w
         worst = std::fmax(worst, std::fmax(e_lo, e_hi) / xt::eps<T>());
     }
     return worst;
+}
+
+// The per-component scale of a reference box, lo then hi, for XT_EXPECT_EQ_UP_TO_FMA.
+inline std::array<ld, 6> box_scale(const lbox& ref) {
+    return {ref.scale[0], ref.scale[1], ref.scale[2], ref.scale[0], ref.scale[1], ref.scale[2]};
 }
 
 // True when p is in b grown by tol_eps eps of `scale` on every face.
@@ -813,13 +813,10 @@ TYPED_TEST(BoundsTransform, ArvoIsTightEachFaceIsATransformedCorner) {
         std::array<xf::vec3<T>, 8> img{};
         for (int k = 0; k < 8; ++k) img[static_cast<std::size_t>(k)] = xf::transform_point(m, xf::corner(b, k));
         const xf::aabb<T> of_corners = xf::aabb<T>::from_points(img.data(), img.size());
-        const lbox ref = ref_affine_box(m, b);
-        for (int i = 0; i < 3; ++i) {
-            const ld tol = kMayFuse ? 4 * xt::eps<T>() * ref.scale[i] : 0;  // both within 2 eps of exact
-            EXPECT_LE(std::fabs(static_cast<ld>(t.lo[i]) - static_cast<ld>(of_corners.lo[i])), tol) << i << " " << show(t);
-            EXPECT_LE(std::fabs(static_cast<ld>(t.hi[i]) - static_cast<ld>(of_corners.hi[i])), tol) << i << " " << show(t);
-        }
-        if (!kMayFuse) { EXPECT_EQ(t, of_corners); }
+        // Every face is bitwise the coordinate of a float corner, unless transform_point is
+        // contracted (Arvo's sums are not: min and max stand between product and sum); both
+        // are within 2 eps of exact.
+        XT_EXPECT_EQ_UP_TO_FMA(T, t, of_corners, box_scale(ref_affine_box(m, b)), 4) << show(t);
     }
 }
 
@@ -837,7 +834,7 @@ TYPED_TEST(BoundsTransform, ArvoContainsTheImageOfEveryPointOfTheBox) {
             for (int i = 0; i < 3; ++i) p[i] = static_cast<T>(r.uniform(static_cast<ld>(b.lo[i]), static_cast<ld>(b.hi[i])));
             if (!xf::contains(b, p)) continue;  // rounding put it just outside
             const xf::vec3<T> q = xf::transform_point(m, p);
-            if (!kMayFuse) { EXPECT_TRUE(xf::contains(t, q)) << str(q) << " " << show(t); }  // monotone rounding
+            if (!xt::kMayFuse) { EXPECT_TRUE(xf::contains(t, q)) << str(q) << " " << show(t); }  // monotone rounding
             const ld ql[3] = {static_cast<ld>(q.x), static_cast<ld>(q.y), static_cast<ld>(q.z)};
             EXPECT_TRUE(contains_within(t, ql, ref.scale, 1)) << str(q) << " " << show(t);
         }
@@ -931,10 +928,14 @@ TYPED_TEST(BoundsProject, InFrontIsTheTightBoxOfTheProjectedCorners) {
             if (!front) continue;
             std::array<xf::vec3<T>, 8> img{};
             for (int k = 0; k < 8; ++k) img[static_cast<std::size_t>(k)] = xf::project_point(m, xf::corner(b, k));
-            if (!kMayFuse) { EXPECT_EQ(got, xf::aabb<T>::from_points(img.data(), img.size())) << show(got); }  // the same expression
-            worst = std::fmax(worst, expect_box_near(got, ref_projected_box(m, b, std::numeric_limits<ld>::min()), 4, show(b)));
+            if (!xt::kMayFuse) { EXPECT_EQ(got, xf::aabb<T>::from_points(img.data(), img.size())) << show(got); }  // the same expression
+            const lbox ref = ref_projected_box(m, b, std::numeric_limits<ld>::min());
+            worst = std::fmax(worst, expect_box_near(got, ref, 4, show(b)));
             ++front_cases;
-            EXPECT_EQ(xf::project_box_clipped(m, b, std::numeric_limits<T>::min()), got);
+            // No corner is clipped: the same corners m (p, 1) and quotients at another call site,
+            // bitwise equal unless contracted differently: 2 eps of the quotient's scale (measured
+            // 1.0 with one side fully contracted, the other not).
+            XT_EXPECT_EQ_UP_TO_FMA(T, xf::project_box_clipped(m, b, std::numeric_limits<T>::min()), got, box_scale(ref), 2) << show(got);
         }
     }
     EXPECT_GT(front_cases, 500);
@@ -1079,7 +1080,7 @@ TYPED_TEST(BoundsProject, AffineAndOrthographicMatricesGiveArvosBox) {
         const xf::aabb<T> b = random_box<xf::aabb<T>>(r);
         const xf::aabb<T> p = xf::project_box(m, b), a = xf::transform_box(m, b);
         // w = 1 exactly: the same corners, the same sums, divided by 1.
-        if (!kMayFuse) { EXPECT_EQ(p, a) << show(p) << " " << show(a); }
+        if (!xt::kMayFuse) { EXPECT_EQ(p, a) << show(p) << " " << show(a); }
         expect_box_near(p, ref_affine_box(m, b), 2, show(b));
         EXPECT_EQ(xf::project_box_clipped(m, b, T(1)), p);
         EXPECT_TRUE(is_canonical_empty(xf::project_box_clipped(m, b, T(2))));  // w = 1 < 2 everywhere
@@ -1154,7 +1155,7 @@ TYPED_TEST(Bounds2D, ArvoEqualsTheLongDoubleBoxOfTheTransformedCornersAndIsTight
         expect_box_near(t, ref_affine_box(m, b), 1.5L, show(b));  // 2 products and a translation
         std::array<xf::vec2<T>, 4> img{};
         for (int k = 0; k < 4; ++k) img[static_cast<std::size_t>(k)] = xf::h2d::transform_point(m, xf::corner(b, k));
-        if (!kMayFuse) { EXPECT_EQ(t, B::from_points(img.data(), img.size())) << show(t); }
+        if (!xt::kMayFuse) { EXPECT_EQ(t, B::from_points(img.data(), img.size())) << show(t); }
     }
     EXPECT_TRUE(is_canonical_empty(xf::h2d::transform_box(random_affine_2d<T>(r), B())));
     const T i = inf_v<T>;

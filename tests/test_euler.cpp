@@ -187,8 +187,11 @@ TYPED_TEST(Euler, ToMat4EmbedsToMat3) {
         for (const auto& e : random_angles<T>(r, 4)) {
             const xform::mat4<T> m4 = xform::euler_to_mat4(s.order, e);
             const xform::mat3<T> m3 = xform::euler_to_mat3(s.order, e);
-            for (int c = 0; c < 3; ++c)
-                for (int rr = 0; rr < 3; ++rr) EXPECT_EQ(m4[c][rr], m3[c][rr]) << s.name;
+            // The same product of axis rotations at two call sites: bitwise equal, unless the
+            // compiler contracts them differently. Each entry of the last product has two terms of
+            // sum |terms| <= 1 (a row of a rotation against a unit (c, s)), one of which may fuse
+            // before one rounding: 1.5 eps (measured 0.5, one side fully contracted, one not).
+            XT_EXPECT_EQ_UP_TO_FMA(T, xform::linear_part(m4), m3, 1, 1.5) << s.name;
             for (int c = 0; c < 3; ++c) {
                 EXPECT_EQ(m4[c][3], T(0));
                 EXPECT_EQ(m4[3][c], T(0));

@@ -347,10 +347,19 @@ TYPED_TEST(Frame, LookRotationTakesMinusZToForwardAndYTowardsUp) {
         EXPECT_LT(std::fabs(dot(m * V(1, 0, 0), up)), 4 * std::numeric_limits<T>::epsilon());
         XT_EXPECT_EPS(T, xt::max_abs_diff(xt::normalize(xt::cross(xt::to_ld(f), xt::to_ld(up))), m[0]), 4);  // right = forward x up
         XT_EXPECT_EPS(T, xt::orthogonality_error(m), 3);
-        // the camera-to-world rotation: the transpose of look_at's rotation
-        EXPECT_EQ(transpose(m), xform::linear_part(xform::look_at(V(), f, up)));
+        // the camera-to-world rotation: the transpose of look_at's rotation, the same
+        // look_rotation at another call site; bitwise equal unless the compiler contracts the two
+        // differently. The right axis is (forward x up) / |forward x up|: a difference of eps in
+        // the cross product's components (one fused product each, and those of the normalized
+        // inputs) is one of eps / sin(forward, up) after the division, so that is the scale:
+        // 2 of it (measured 1.48, one side fully contracted, the other not).
+        const xt::ld inv_sin = 1 / xt::length(xt::cross(xt::normalize(xt::to_ld(f)), xt::normalize(xt::to_ld(up))));
+        XT_EXPECT_EQ_UP_TO_FMA(T, transpose(m), xform::linear_part(xform::look_at(V(), f, up)), inv_sin, 2);
+        // quat_look_rotation is to_quat(look_rotation) at another call site: its matrix differs
+        // from m as above, which moves Shepperd's quaternion by about as much, and to_quat's
+        // own sums may fuse too: 2.5 eps / sin (measured 1.49).
         const xform::quat<T> q = xform::quat_look_rotation(f, up);
-        EXPECT_EQ(q, xform::to_quat(m));
+        XT_EXPECT_EQ_UP_TO_FMA(T, q, xform::to_quat(m), inv_sin, 2.5);
         EXPECT_GE(q.w, T(0));
         XT_EXPECT_EPS(T, xt::max_abs_diff(xt::to_ld(fh), xform::rotate(q, V(0, 0, -1))), 6);
     }

@@ -69,6 +69,17 @@ lquat slerp_power_ld(const lquat& q0, const lquat& q1, ld t) {
     return xt::normalize(q0) * xt::make_lquat(axis * std::sin(t * half), std::cos(t * half));
 }
 
+/// slerp and nlerp take the short path by the sign of their rounded q0 . q1, which the tests
+/// recompute at their own call site to give the reference the same branch: the same expression,
+/// bitwise, unless the compiler contracts the two differently (xt::kMayFuse). Then a dot within
+/// the contraction difference of 0 (a sum of 4 products of sum |terms| <= 1: 2.5 eps allowed,
+/// 1.5 measured with one side fully contracted) may have either sign at either site, and both
+/// paths are shortest there: both references count.
+template <class T>
+bool branch_may_differ(const xform::quat<T>& q0, const xform::quat<T>& q1) {
+    return xt::kMayFuse && static_cast<ld>(std::fabs(xform::dot(q0, q1))) <= xt::fma_tol<T>(2.5L, 1);
+}
+
 template <class T>
 ld max_diff(const lquat& ref, const xform::quat<T>& q) {
     const lquat d = sub(ref, xt::to_ld(q));
@@ -139,11 +150,12 @@ TYPED_TEST(Interpolate, SlerpWithin3EpsOfTheLongDoubleSlerpInEveryRegime) {
     for (const auto& c : slerp_pairs<T>(r)) {
         // The reference takes the same branch (flip or not) as the T computation: at q0 . q1 == 0
         // both are shortest paths, and the sign of a rounded dot decides.
-        const bool flip = xform::dot(c.q0, c.q1) < T(0);
+        const bool flip = xform::dot(c.q0, c.q1) < T(0), either = branch_may_differ(c.q0, c.q1);
         const lquat l0 = xt::to_ld(c.q0), l1 = flip ? neg(xt::to_ld(c.q1)) : xt::to_ld(c.q1);
         for (const T t : t_values<T>()) {
             const xform::quat<T> q = xform::slerp(c.q0, c.q1, t);
-            const ld e = max_diff(slerp_arc_ld(l0, l1, static_cast<ld>(t)), q);
+            ld e = max_diff(slerp_arc_ld(l0, l1, static_cast<ld>(t)), q);
+            if (either) e = std::fmin(e, max_diff(slerp_arc_ld(l0, neg(l1), static_cast<ld>(t)), q));
             (far_t(t) ? far : comp).add(e / xt::eps<T>(), [&] { return c.label + " t " + str(t); });
             if (t >= T(0) && t <= T(1))  // extrapolated results inherit the inputs' norm error, amplified
                 unit.add(xt::unit_norm_error(q) / xt::eps<T>(), [&] { return c.label + " t " + str(t); });
@@ -318,12 +330,16 @@ TYPED_TEST(Interpolate, NlerpIsTheNormalizedBlendOnTheShortPath) {
     xt::rng r(109);
     worst_case comp, unit;
     for (const auto& c : slerp_pairs<T>(r)) {
-        const bool flip = xform::dot(c.q0, c.q1) < T(0);
+        const bool flip = xform::dot(c.q0, c.q1) < T(0), either = branch_may_differ(c.q0, c.q1);
         const lquat l0 = xt::to_ld(c.q0), l1 = flip ? neg(xt::to_ld(c.q1)) : xt::to_ld(c.q1);
         for (const T t : t_values<T>()) {
             const xform::quat<T> q = xform::nlerp(c.q0, c.q1, t);
-            const lquat ref = xt::normalize(add(scaled(l0, 1 - static_cast<ld>(t)), scaled(l1, static_cast<ld>(t))));
-            comp.add(max_diff(ref, q) / xt::eps<T>(), [&] { return c.label + " t " + str(t); });
+            const auto blend = [&](const lquat& p1) {
+                return xt::normalize(add(scaled(l0, 1 - static_cast<ld>(t)), scaled(p1, static_cast<ld>(t))));
+            };
+            ld e = max_diff(blend(l1), q);
+            if (either) e = std::fmin(e, max_diff(blend(neg(l1)), q));
+            comp.add(e / xt::eps<T>(), [&] { return c.label + " t " + str(t); });
             unit.add(xt::unit_norm_error(q) / xt::eps<T>(), [&] { return c.label + " t " + str(t); });
         }
     }
@@ -352,7 +368,7 @@ TYPED_TEST(Interpolate, GlmSlerpMatchesWithinItsOwnError) {
     xt::rng r(111);
     worst_case ours, theirs;
     for (const auto& c : slerp_pairs<T>(r)) {
-        const bool flip = xform::dot(c.q0, c.q1) < T(0);
+        const bool flip = xform::dot(c.q0, c.q1) < T(0), either = branch_may_differ(c.q0, c.q1);
         const lquat l0 = xt::to_ld(c.q0), l1 = flip ? neg(xt::to_ld(c.q1)) : xt::to_ld(c.q1);
         for (const T t : t_values<T>()) {
             const lquat ref = slerp_arc_ld(l0, l1, static_cast<ld>(t));
@@ -363,7 +379,10 @@ TYPED_TEST(Interpolate, GlmSlerpMatchesWithinItsOwnError) {
             if (std::fabs(xform::dot(c.q0, c.q1)) <= 16 * std::numeric_limits<T>::epsilon())
                 eg = std::fmin(eg, max_diff(slerp_arc_ld(l0, neg(l1), static_cast<ld>(t)), g));
             theirs.add(eg / xt::eps<T>(), [&] { return where; });
-            ours.add(max_diff(ref, xform::slerp(c.q0, c.q1, t)) / xt::eps<T>(), [&] { return where; });
+            const xform::quat<T> q = xform::slerp(c.q0, c.q1, t);
+            ld e = max_diff(ref, q);
+            if (either) e = std::fmin(e, max_diff(slerp_arc_ld(l0, neg(l1), static_cast<ld>(t)), q));
+            ours.add(e / xt::eps<T>(), [&] { return where; });
         }
     }
     record_measured(std::string("glm::slerp vs long double, ") + type_name<T>() + " (" + theirs.where + ")", theirs.err);

@@ -526,7 +526,9 @@ TYPED_TEST(Inverse, AffineInverseAgreesWithGlmAffineInverse) {
     }
 }
 
-// The last row is not read (documented): garbage there changes nothing.
+// The last row is not read (documented): garbage there changes nothing. Both calls go through
+// one out-of-line call site, so that FMA contraction, which may differ between two inlined
+// copies, cannot tell them apart: exact on every target.
 TYPED_TEST(Inverse, AffineInverseIgnoresTheLastRow) {
     using T = TypeParam;
     xt::rng r(29);
@@ -536,7 +538,8 @@ TYPED_TEST(Inverse, AffineInverseIgnoresTheLastRow) {
     junk[1].w = T(-2);
     junk[2].w = T(7);
     junk[3].w = T(0.5);
-    EXPECT_EQ(xform::affine_inverse(junk), xform::affine_inverse(m));
+    const auto inv = [](const xform::mat4<T>& x) { return xform::affine_inverse(x); };
+    EXPECT_EQ(xt::at_one_site(inv, junk), xt::at_one_site(inv, m));
 }
 
 TYPED_TEST(Inverse, AffineInverseComposesToIdentity) {

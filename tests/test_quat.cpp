@@ -635,12 +635,16 @@ TYPED_TEST(QuatAngle, IsInZeroToPiAndFoldsTheSign) {
     using T = TypeParam;
     SCOPED_TRACE(xt::seed_trace());
     xt::rng r(252);
+    // angle(q) and angle(-q) through one out-of-line call site: two inlined copies may be
+    // contracted into fused multiply-adds differently, one copy is the same arithmetic on
+    // negated inputs, exact on every target.
+    const auto angle_of = [](const xf::quat<T>& x) { return xf::angle(x); };
     for (int k = 0; k < kSamples; ++k) {
         const auto q = xt::random_unit_quat<T>(r);
-        const T a = xf::angle(q);
+        const T a = xt::at_one_site(angle_of, q);
         ASSERT_GE(a, T(0));
         ASSERT_LE(a, xf::pi_v<T>);
-        ASSERT_EQ(a, xf::angle(-q)) << q;
+        ASSERT_EQ(a, xt::at_one_site(angle_of, -q)) << q;
     }
 }
 
