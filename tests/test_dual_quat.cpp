@@ -1084,7 +1084,9 @@ TYPED_TEST(DualQuat, MatchesGlmLerpNormalized) {
             w.add(dq_diff(to_ldq(xform::blend(a, b, t)), to_ldq(xform::normalize(gl))) / sc / xt::eps<T>(), [&] { return str(i, t); });
         }
     }
-    check<T>("blend(a, b, t) vs normalize(glm::lerp(a, b, t))", w, 0.5);  // GCC 0.00 / 0.00, Clang 0.00 / 0.00
+    // The same arithmetic: 0 without FMA; with FMA the two call sites may contract differently
+    // (0.64 eps measured with GCC -march=x86-64-v3).
+    check<T>("blend(a, b, t) vs normalize(glm::lerp(a, b, t))", w, xt::kMayFuse ? 1.5 : 0.5);
     record_glm_policy(std::string("glm::lerp(tdualquat) is the un-normalized blend (DLB before its division), ") + type_name<T>(),
                       "|real| down to " + str(static_cast<double>(min_norm)) + "; xform's blend is unit");
     EXPECT_LT(min_norm, 0.8L);
