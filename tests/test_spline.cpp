@@ -20,6 +20,7 @@
 #include <glm/gtx/quaternion.hpp>
 #include <xform/spline.hpp>
 
+#include "slerp_reference.hpp"
 #include "core_support.hpp"
 #include "lie_reference.hpp"
 #include "rotation_reference.hpp"
@@ -39,11 +40,7 @@ TYPED_TEST_SUITE(Spline, xt::Scalars, xt::ScalarNames);
 
 // ---- long double quaternion helpers ----------------------------------------------------------
 
-lquat add(const lquat& a, const lquat& b) { return {a.x + b.x, a.y + b.y, a.z + b.z, a.w + b.w}; }
-lquat sub(const lquat& a, const lquat& b) { return {a.x - b.x, a.y - b.y, a.z - b.z, a.w - b.w}; }
-lquat scaled(const lquat& a, ld s) { return {a.x * s, a.y * s, a.z * s, a.w * s}; }
-lquat neg(const lquat& a) { return scaled(a, -1); }
-ld dot4(const lquat& a, const lquat& b) { return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w; }
+using xt::lq::add, xt::lq::sub, xt::lq::scaled, xt::lq::neg, xt::lq::dot4, xt::lq::slerp_arc_ld;
 ld max_abs4(const lquat& a) { return std::fmax(std::fmax(std::fabs(a.x), std::fabs(a.y)), std::fmax(std::fabs(a.z), std::fabs(a.w))); }
 
 template <class T>
@@ -54,29 +51,6 @@ ld max_diff(const lquat& ref, const xform::quat<T>& q) {
 }
 ld max_abs3(lvec3 v) { return xt::max_nan(xt::max_nan(std::fabs(v.x), std::fabs(v.y)), std::fabs(v.z)); }
 
-/// slerp on the great arc from q0 to q1 as given (no flip), in long double: the weights form for
-/// q0 . q1 >= 0, beyond it the orthonormal basis (m, d) of the arc's plane scaled by the mean norm
-/// (both exact for the same arc; the second well conditioned up to q1 == -q0): the definition of
-/// xform's slerp_long evaluated in long double.
-lquat slerp_arc_ld(const lquat& q0, const lquat& q1, ld t) {
-    const lquat dq = sub(q1, q0);
-    lquat m = add(q0, q1);
-    const ld a = xt::norm(dq), b = xt::norm(m);
-    const ld omega = 2 * std::atan2(a, b);
-    if (omega == 0) return add(scaled(q0, 1 - t), scaled(q1, t));
-    if (dot4(q0, q1) >= 0) {
-        const ld s = std::sin(omega);
-        return add(scaled(q0, std::sin((1 - t) * omega) / s), scaled(q1, std::sin(t * omega) / s));
-    }
-    const lquat d = scaled(dq, 1 / a);
-    m = sub(m, scaled(d, dot4(m, d)));
-    m = sub(m, scaled(d, dot4(m, d)));
-    const ld mn = xt::norm(m);
-    m = mn > 0 ? scaled(m, 1 / mn) : lquat{-d.y, d.x, -d.w, d.z};
-    const ld r = std::sqrt(a * a + b * b) / 2;
-    const ld phi = (t - 0.5L) * omega;
-    return add(scaled(m, r * std::cos(phi)), scaled(d, r * std::sin(phi)));
-}
 
 /// Shoemake's squad in long double from the same (rounded) inputs, with the sign alignment of
 /// xform's squad decided by the same T dot products (they differ from long double ones only at a

@@ -56,11 +56,8 @@ template <class T>
     const T a = length(v);
     const T ln = std::log(length(q.xyzw()));
     if (a > T(0)) {
-        const T th = std::atan2(a, q.w);
-        const T k = th / a;
-        // th / a overflows for a below pi / max (tiny v, w <= 0): then the unit axis (rescaled, exact
-        // for denormal v) times th
-        return quat<T>(k <= std::numeric_limits<T>::max() ? v * k : normalize(v) * th, ln);
+        // th / a would overflow for a below pi / max (tiny v, w <= 0): scaled_to_length handles it
+        return quat<T>(detail::scaled_to_length(v, a, std::atan2(a, q.w)), ln);
     }
     if (q.w < T(0)) return quat<T>(vec3<T>(pi_v<T>, T(0), T(0)), ln);
     return quat<T>(v * T(0), ln);  // (0, ln w), w = +inf included; NaN in v or w propagates

@@ -245,8 +245,7 @@ template <class T>
     const T n = length(v);
     if (n == T(0)) return vec3<T>();  // identity or zero quaternion (+0 components)
     const T theta = T(2) * std::atan2(n, q.w);
-    const T k = theta / n;
-    return k <= std::numeric_limits<T>::max() ? v * k : normalize(v) * theta;  // tiny non-unit q: no overflow
+    return detail::scaled_to_length(v, n, theta);  // tiny non-unit q: no overflow
 }
 
 /// The rotation vector of a rotation matrix (the log map), through the Shepperd quaternion and

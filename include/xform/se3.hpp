@@ -176,17 +176,15 @@ XFORM_HD inline mat3<T> se3_q(const vec3<T>& rho, const axis_angle_sc<T>& e) noe
     const mat3<T> r = hat(rho);
     const T t = e.theta;
     if (t == T(0)) return r * T(0.5);
-    T q1, q3, q4;
-    const T q2 = t_minus_sin_over_t(t);
+    T q3, q4;
+    const T q2 = t_minus_sin_over_t(t);  // relatively accurate at every t (series below 1.5)
+    const T q1 = q2 / t;
     if (t < T(2.5)) {
         const T s = t * t;
-        q1 = t * horner<series_terms<T>(6, 10)>(series_t_minus_sin_over_t3, s);
-        if (t >= T(1.5)) q1 = q2 / t;
         q3 = s * horner<series_terms<T>(7, 12)>(series_se3_d, s);
         q4 = t * s * horner<series_terms<T>(7, 13)>(series_se3_e, s);
     } else {
         const T st = std::sin(t), ct = std::cos(t);
-        q1 = q2 / t;
         q3 = T(0.5) - T(2) * e.sh * e.sh / t / t;
         q4 = T(0.5) * ((T(2) + ct) / t - T(3) * st / t / t);
     }

@@ -126,8 +126,7 @@ XFORM_HD inline log_split<T> split_log(const quat<T>& q0) noexcept {
     const T n = length(v);
     if (n == T(0)) return {vec3<T>(), {vec3<T>(), T(0), T(0), T(1)}};  // as rotation_vector
     const T theta = T(2) * std::atan2(n, q.w);
-    const T k = theta / n;
-    return {k <= std::numeric_limits<T>::max() ? v * k : normalize(v) * theta, {v / n, theta, n, q.w}};  // as rotation_vector
+    return {scaled_to_length(v, n, theta), {v / n, theta, n, q.w}};  // as rotation_vector
 }
 
 // Left Jacobian coefficients in the unit-axis form J_l = I + a hat(n) + b hat(n)^2:

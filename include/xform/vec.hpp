@@ -355,6 +355,16 @@ template <class V, std::enable_if_t<is_vec_v<V>, int> = 0>
     return detail::normalize_rescaled(v);
 }
 
+namespace detail {
+// v scaled to length len, given n = |v| > 0: v * (len / n), or, where len / n overflows (a tiny v
+// with a len that is not tiny), the unit vector (rescaled: exact for denormal v) times len.
+template <class V>
+XFORM_HD inline V scaled_to_length(const V& v, typename V::value_type n, typename V::value_type len) noexcept {
+    const typename V::value_type k = len / n;
+    return k <= std::numeric_limits<typename V::value_type>::max() ? v * k : normalize(v) * len;
+}
+} // namespace detail
+
 /// Linear interpolation a + t (b - a); exact at t = 0, and at t = 1 for finite inputs.
 template <class V, std::enable_if_t<is_vec_v<V>, int> = 0>
 [[nodiscard]] XFORM_HD XFORM_INLINE constexpr V lerp(const V& a, const V& b, typename V::value_type t) noexcept {
