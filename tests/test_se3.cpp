@@ -1095,9 +1095,12 @@ TYPED_TEST(Se3, PlusAndMinusAreTheRightForms) {
         const xform::rigid<T> x = random_rigid<T>(r), y = random_rigid<T>(r);
         const xform::twist<T> tau = random_twist<T>(r, 1, 2);
         const xform::rigid<T> p = xform::se3::plus(x, tau), pr = xform::se3::plus_right(x, tau);
-        EXPECT_EQ(p.rotation, pr.rotation);
-        EXPECT_EQ(p.translation, pr.translation);
-        EXPECT_EQ(xform::se3::minus(y, x), xform::se3::minus_right(y, x));
+        // the same code at two call sites: bitwise unless the target fuses multiply-adds
+        XT_EXPECT_EQ_UP_TO_FMA(T, p.rotation, pr.rotation, T(1), 2);
+        XT_EXPECT_EQ_UP_TO_FMA(T, p.translation, pr.translation, T(1) + xform::max_abs(pr.translation), 2);
+        const xform::twist<T> m = xform::se3::minus(y, x), mr = xform::se3::minus_right(y, x);
+        XT_EXPECT_EQ_UP_TO_FMA(T, m.linear, mr.linear, T(1) + xform::max_abs(mr.linear), 2);
+        XT_EXPECT_EQ_UP_TO_FMA(T, m.angular, mr.angular, T(1) + xform::max_abs(mr.angular), 2);
         // right plus is x * exp(tau), left plus exp(tau) * x: they differ for a generic x
         w.add(rigid_err_eps(to_ld_unit(x) * xt::se3_exp_ld(xt::to_ld(tau)), pr, 10), [&] { return str(i); });
         EXPECT_FALSE(xform::approx_equal(pr, xform::se3::plus_left(x, tau), 1000));
