@@ -26,6 +26,8 @@
 //  Lie groups    so3::plus(x, tau) is the right plus x * exp(tau) (plus_left: exp(tau) * x);
 //                minus(y, x) = log(x^-1 y); a twist (se3.hpp) is (linear, angular), rho then phi,
 //                and the rows and columns of every 6x6 matrix follow that order.
+//  hierarchies   world = world(parent) * local, parents stored before children; edits return
+//                a status and a refused edit changes nothing; handles outlive other nodes' edits.
 // ============================================================================================
 #ifndef XFORM_XFORM_HPP
 #define XFORM_XFORM_HPP
@@ -54,6 +56,7 @@
 #include "random.hpp"
 #include "swing_twist.hpp"
 #include "spline.hpp"
+#include "hierarchy.hpp"
 #include "io.hpp"
 
 #endif // XFORM_XFORM_HPP
