@@ -57,6 +57,9 @@
 #include "swing_twist.hpp"
 #include "spline.hpp"
 #include "hierarchy.hpp"
+#include "matrix_stack.hpp"
+#include "box_tree.hpp"
+#include "scene_graph.hpp"
 #include "io.hpp"
 
 #endif // XFORM_XFORM_HPP
