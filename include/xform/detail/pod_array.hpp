@@ -56,11 +56,13 @@ public:
     /// Capacity for at least n elements (growing geometrically); false when memory runs out,
     /// with the array unchanged.
     [[nodiscard]] bool try_reserve(std::size_t n) noexcept {
+        // No object is larger than PTRDIFF_MAX bytes.
+        constexpr std::size_t max_elements = static_cast<std::size_t>(std::numeric_limits<std::ptrdiff_t>::max()) / sizeof(T);
         if (n <= capacity_) return true;
-        if (n > std::numeric_limits<std::size_t>::max() / sizeof(T)) return false;
+        if (n > max_elements) return false;
         std::size_t grown = capacity_ + capacity_ / 2;
         if (grown < 8) grown = 8;
-        if (grown > std::numeric_limits<std::size_t>::max() / sizeof(T)) grown = n;
+        if (grown > max_elements) grown = max_elements;
         const std::size_t target = grown > n ? grown : n;
         void* p = std::realloc(static_cast<void*>(data_), target * sizeof(T));
         if (!p && target != n) {
