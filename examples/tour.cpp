@@ -135,6 +135,43 @@ int main() {
     const quatd s0 = squad_intermediate(keys[0], keys[0], keys[1]), s1 = squad_intermediate(keys[0], keys[1], keys[2]);
     check(same_rotation(squad(keys[0], s0, s1, keys[1], 1.0), keys[1]), "squad ends at its key");
 
+    // --- Hierarchies and scene graphs --------------------------------------------------------
+    hierarchy<trsf> h;
+    const node_handle sun = h.add(trsf{}).value;
+    const node_handle earth = h.add(trsf{vec3f(10, 0, 0), quatf(), vec3f(1)}, sun).value;
+    check(h.set_local_bounds(earth, aabbf::from_center_half_size(vec3f(0), vec3f(1))) == hierarchy_status::ok, "set_local_bounds");
+    check(h.update() == 2 && transform_point(*h.world(earth), vec3f(0)) == vec3f(10, 0, 0), "update computes the worlds");
+    check(h.subtree_bounds(sun)->hi == vec3f(11, 1, 1), "the sun's subtree box holds the earth");
+    check(h.set_local(earth, trsf{vec3f(0, 10, 0), quatf(), vec3f(1)}) == hierarchy_status::ok && h.update() == 1,
+          "a dirty update recomputes only the changed subtree");
+    check(h.reparent(sun, earth) == hierarchy_status::cycle && h.size() == 2, "an edit that would make a cycle is refused");
+
+    scene_graph<float> g;
+    const scene_node car = g.add_node(scene_kind::group).value;
+    const scene_node wheel = g.add_geometry(aabbf::from_center_half_size(vec3f(0), vec3f(0.3f)), 42).value;
+    for (float x : {-1.f, 1.f}) {
+        const scene_node axle = g.add_transform(translation(vec3f(x, 0, 0))).value;
+        check(g.add_child(car, axle) == scene_status::ok && g.add_child(axle, wheel) == scene_status::ok, "add_child");
+    }
+    check(g.add_child(wheel, car) == scene_status::cycle, "an edge that closes a cycle is refused");
+    std::size_t wheels = 0;
+    const traverse_result visited = g.traverse(
+        car,
+        [&](const scene_graph<float>::visit_type& visit) {
+            if (visit.kind == scene_kind::geometry) ++wheels;
+            return visit_action::proceed;
+        },
+        [](const scene_graph<float>::visit_type&) {});
+    check(visited.visited == 5 && wheels == 2, "one wheel, two instances");
+    scene_instances<float> inst;
+    check(g.collect_instances(car, inst) == scene_status::ok && inst.size() == 2, "collect_instances lists the leaves");
+    box_tree<float> tree;
+    check(tree.build(inst.world_boxes(), inst.size()), "box_tree::build");
+    std::uint32_t hit = no_index;
+    tree.query(aabbf::from_center_half_size(vec3f(1, 0, 0), vec3f(0.1f)), [&](std::uint32_t i) { hit = i; });
+    check(hit != no_index && inst.path_length(hit) == 3 && transform_point(inst.world(hit), vec3f(0)) == vec3f(1, 0, 0),
+          "the box tree finds the right wheel by its path");
+
     std::printf("%s\n", failures ? "tour: FAILED" : "tour: all claims hold");
     return failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }

@@ -2,6 +2,8 @@
 // docs/conventions.md lists each convention with an example and the name of its test here.
 #include "core_support.hpp"
 
+#include <xform/hierarchy.hpp>
+#include <xform/scene_graph.hpp>
 #include <xform/se3.hpp>
 #include <xform/so3.hpp>
 
@@ -295,4 +297,34 @@ TYPED_TEST(Conventions, LieTwistIsTheLinearPartThenTheAngularPart) {
     EXPECT_EQ(a.at(0, 4), a.blocks[0][1].at(0, 1));
     EXPECT_EQ(a.at(0, 4), -lin.linear.z);  // hat(rho)(0, 1) = -rho.z
     EXPECT_EQ(a.at(4, 0), T(0));           // the lower-left block is zero
+}
+
+// Hierarchies: world = world(parent) * local, the node's transform applying to its own bounds and
+// its subtree, in the flat hierarchy and along a scene-graph path alike; a refused edit changes
+// nothing.
+TYPED_TEST(Conventions, HierarchyWorldIsParentWorldTimesLocal) {
+    using T = TypeParam;
+    const xf::mat4<T> a = xf::translation(xf::vec3<T>(T(1), T(0), T(0))) * xf::rotation_z<T>(T(0.5));
+    const xf::mat4<T> b = xf::scaling(xf::vec3<T>(T(2), T(1), T(1))) * xf::translation(xf::vec3<T>(T(0), T(3), T(0)));
+    xf::hierarchy<xf::mat4<T>> h;
+    const xf::node_handle pa = h.add(a).value;
+    const xf::node_handle ch = h.add(b, pa).value;
+    const xf::aabb<T> unit = xf::aabb<T>::from_lo_hi(xf::vec3<T>(T(0)), xf::vec3<T>(T(1)));
+    ASSERT_EQ(h.set_local_bounds(ch, unit), xf::hierarchy_status::ok);
+    h.update();
+    EXPECT_TRUE(xf::approx_equal(*h.world(ch), a * b, T(4)));
+    EXPECT_EQ(*h.world_bounds(ch), xf::transform_box(*h.world(ch), unit));  // the local applies to its own bounds
+    const std::size_t before = h.size();
+    EXPECT_EQ(h.reparent(pa, ch), xf::hierarchy_status::cycle);
+    EXPECT_EQ(h.size(), before);
+    EXPECT_EQ(h.parent(ch), pa);
+
+    xf::scene_graph<T> g;
+    const xf::scene_node ga = g.add_transform(a).value;
+    const xf::scene_node gb = g.add_transform(b).value;
+    ASSERT_EQ(g.add_child(ga, gb), xf::scene_status::ok);
+    const xf::scene_node path[2] = {ga, gb};
+    EXPECT_TRUE(xf::approx_equal(*g.world(path, 2), a * b, T(4)));
+    EXPECT_EQ(g.add_child(gb, ga), xf::scene_status::cycle);
+    EXPECT_EQ(g.child_count(gb), 0u);
 }
