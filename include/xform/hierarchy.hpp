@@ -209,6 +209,13 @@ inline bool compose_locals(const mat4<T>& a, const mat4<T>& b, T /*tol_eps*/, ma
     return true;
 }
 
+// Scratch capacity the hierarchy's edits reserve (before they change anything) for rebuilding m
+// nodes: the gathers use the widest node element (`widest` bytes: a world matrix).
+[[nodiscard]] inline bool reserve_rebuild_scratch(std::size_t m, std::size_t widest, pod_array<std::uint32_t>& order,
+                                                  pod_array<std::uint32_t>& map, pod_array<unsigned char>& scratch) noexcept {
+    return order.try_reserve(m) && map.try_reserve(m) && m <= PTRDIFF_MAX / widest && scratch.try_reserve(m * widest);
+}
+
 } // namespace detail
 
 /// The batch kernel: worlds[i] = worlds[parents[i]] * locals[i] (or the local's matrix for a root,
@@ -871,12 +878,9 @@ private:
         mark_dirty(n);
     }
 
-    // Scratch capacity the edits reserve (before they change anything) for rebuild_range over m
-    // nodes: the gathers use the widest node element (a world matrix).
-    [[nodiscard]] static bool reserve_rebuild(std::size_t m, detail::pod_array<std::uint32_t>& order,
-                                              detail::pod_array<std::uint32_t>& map,
-                                              detail::pod_array<unsigned char>& scratch) noexcept {
-        return order.try_reserve(m) && map.try_reserve(m) && scratch.try_reserve(m * sizeof(matrix_type));
+    static bool reserve_rebuild(std::size_t m, detail::pod_array<std::uint32_t>& order, detail::pod_array<std::uint32_t>& map,
+                                detail::pod_array<unsigned char>& scratch) noexcept {
+        return detail::reserve_rebuild_scratch(m, sizeof(matrix_type), order, map, scratch);
     }
 
     // The nodes at [first, old_end) become the nodes order[0..m) (old indices, in their new order)
