@@ -9,9 +9,11 @@
 // (a matrix, or a TRS kept as such; the identity by default: a group), local bounds (the empty
 // box by default; geometry sets them), a payload of your own (the Payload template parameter:
 // any trivially copyable type, e.g. an index into your data; the kind says how to read it), and an
-// ordered list of children, each edge active or not (a switch is a node with at most one active
-// child: `select_child`). What the graph does depends only on this data, never on the kind, so
-// new kinds need no subclassing: give them a kind value and a payload.
+// ordered list of children, each edge active or not (edges are added active; a switch is a
+// node whose edges you choose: `select_child` makes one active, or none, `set_child_active` sets
+// one edge). What the graph does depends only on this data, never on the kind, so a switch is
+// a group until you select, and new kinds need no subclassing: give them a kind value and a
+// payload.
 //
 // Instances and paths. A node reachable through several parents is drawn once per path: each
 // instance is identified by its path from the traversal's root (the nodes root ... node; an
@@ -78,7 +80,7 @@ struct scene_node {
 struct scene_kind {
     static constexpr std::uint16_t group = 0;        ///< children only (identity transform)
     static constexpr std::uint16_t transform = 1;    ///< a local transform for its subtree
-    static constexpr std::uint16_t switch_node = 2;  ///< at most one active child (select_child)
+    static constexpr std::uint16_t switch_node = 2;  ///< children chosen by select_child
     static constexpr std::uint16_t geometry = 3;     ///< local bounds and a payload to draw
     static constexpr std::uint16_t first_user = 256; ///< the first value for kinds of your own
 };
@@ -274,7 +276,9 @@ public:
         if (r) nodes_[r.value.slot].local_box = local_bounds;
         return r;
     }
-    /// A switch node (no child active until select_child).
+    /// A switch node: a group of kind switch_node. Its children are added active, like any
+    /// node's; select_child(n, k) then leaves only child k active (select_child(n, no_index):
+    /// none).
     [[nodiscard]] scene_result<scene_node> add_switch(const Payload& payload = Payload{}) noexcept {
         return add_node(scene_kind::switch_node, payload);
     }
