@@ -41,7 +41,7 @@
 #include <string>
 #include <vector>
 
-#include "hierarchy_reference.hpp"
+#include "ref4.hpp"
 #include "xform_test.hpp"
 
 namespace xf = xform;
@@ -99,10 +99,29 @@ std::string show(const xf::mat4<T>& m) {
     return s;
 }
 
-// max_ij |m_ij - ref_ij| / (eps scale_ij); a zero scale must be matched exactly (infinity).
+template <class T>
+lmat4 to_lmat4(const xf::mat4<T>& m) {
+    return xt::to_lmatn(m);
+}
+// The element-wise absolute value |m|.
+lmat4 abs_of(const lmat4& m) {
+    lmat4 r;
+    for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i) r.c[j][i] = std::fabs(m.c[j][i]);
+    return r;
+}
+// max_ij |m_ij - ref_ij| / (eps scale_ij); an entry with a zero scale must be matched exactly
+// (infinity otherwise); NaN gives NaN.
 template <class T>
 ld err_eps(const lmat4& ref, const lmat4& scale, const xf::mat4<T>& m) {
-    return xt::max_rel_err(ref, scale, m) / xt::eps<T>();
+    ld e = 0;
+    for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i) {
+            const ld d = std::fabs(static_cast<ld>(m[j][i]) - ref.c[j][i]);
+            if (d == 0) continue;
+            e = xt::max_nan(e, scale.c[j][i] > 0 ? d / scale.c[j][i] : std::numeric_limits<ld>::infinity());
+        }
+    return e / xt::eps<T>();
 }
 
 template <class T>
@@ -141,10 +160,10 @@ TYPED_TEST(MatrixStack, PushMakesTheTopTopTimesM) {
         std::vector<xf::mat4<T>> tops{s.top()};
         for (int k = 0; k < 6; ++k) {
             const xf::mat4<T> m = (k + trial) % 3 == 0 ? random_general<T>(r) : random_affine<T>(r);
-            const lmat4 a = xt::to_lmat4(s.top()), b = xt::to_lmat4(m);
+            const lmat4 a = to_lmat4(s.top()), b = to_lmat4(m);
             ASSERT_TRUE(s.push(m));
             ASSERT_EQ(s.depth(), static_cast<std::size_t>(k + 1));
-            const ld e = err_eps(a * b, xt::abs_of(a) * xt::abs_of(b), s.top());
+            const ld e = err_eps(a * b, abs_of(a) * abs_of(b), s.top());
             worst = std::fmax(worst, e);
             EXPECT_LE(e, tol) << "trial " << trial << " push " << k << ": " << show(s.top());
             tops.push_back(s.top());
@@ -167,12 +186,12 @@ TYPED_TEST(MatrixStack, TopIsTheProductOfTheBaseAndEverythingPushed) {
     for (int trial = 0; trial < 100; ++trial) {
         const xf::mat4<T> base = random_affine<T>(r);
         s.reset(base);
-        lmat4 ref = xt::to_lmat4(base), scale = xt::abs_of(ref);
+        lmat4 ref = to_lmat4(base), scale = abs_of(ref);
         for (int k = 1; k <= kChain; ++k) {
             const xf::mat4<T> m = k % 4 == 0 ? random_general<T>(r) : random_affine<T>(r);
             ASSERT_TRUE(s.push(m));
-            ref = ref * xt::to_lmat4(m);
-            scale = scale * xt::abs_of(xt::to_lmat4(m));
+            ref = ref * to_lmat4(m);
+            scale = scale * abs_of(to_lmat4(m));
             const ld e = err_eps(ref, scale, s.top());
             worst = std::fmax(worst, e / k);
             EXPECT_LE(e, 2 * 1.01L * k) << "trial " << trial << " after " << k << " pushes";
@@ -199,8 +218,8 @@ TYPED_TEST(MatrixStack, PushReplaceMakesTheTopMItself) {
     EXPECT_TRUE(same_bits(s.base(), base));
     // A push on top of a replaced level composes with the replacement.
     ASSERT_TRUE(s.push(b));
-    const lmat4 ref = xt::to_lmat4(m) * xt::to_lmat4(b);
-    EXPECT_LE(err_eps(ref, xt::abs_of(xt::to_lmat4(m)) * xt::abs_of(xt::to_lmat4(b)), s.top()), 2 * 1.01L);
+    const lmat4 ref = to_lmat4(m) * to_lmat4(b);
+    EXPECT_LE(err_eps(ref, abs_of(to_lmat4(m)) * abs_of(to_lmat4(b)), s.top()), 2 * 1.01L);
     EXPECT_TRUE(s.pop());
     EXPECT_TRUE(same_bits(s.top(), m));
     EXPECT_TRUE(s.pop());
@@ -234,7 +253,7 @@ TYPED_TEST(MatrixStack, PopOnTheBaseReturnsFalseAndChangesNothing) {
     // Still usable: a push after the refused pops composes on the base.
     const xf::mat4<T> m = random_affine<T>(r);
     ASSERT_TRUE(s.push(m));
-    EXPECT_LE(err_eps(xt::to_lmat4(base) * xt::to_lmat4(m), xt::abs_of(xt::to_lmat4(base)) * xt::abs_of(xt::to_lmat4(m)), s.top()),
+    EXPECT_LE(err_eps(to_lmat4(base) * to_lmat4(m), abs_of(to_lmat4(base)) * abs_of(to_lmat4(m)), s.top()),
               2 * 1.01L);
 }
 
@@ -253,7 +272,7 @@ TYPED_TEST(MatrixStack, ResetDropsEveryPushAndSetsTheBase) {
     EXPECT_FALSE(s.pop());
     const xf::mat4<T> m = random_affine<T>(r);
     ASSERT_TRUE(s.push(m));
-    EXPECT_LE(err_eps(xt::to_lmat4(b) * xt::to_lmat4(m), xt::abs_of(xt::to_lmat4(b)) * xt::abs_of(xt::to_lmat4(m)), s.top()),
+    EXPECT_LE(err_eps(to_lmat4(b) * to_lmat4(m), abs_of(to_lmat4(b)) * abs_of(to_lmat4(m)), s.top()),
               2 * 1.01L);
     s.reset();  // the default: the identity
     EXPECT_EQ(s.depth(), 0u);

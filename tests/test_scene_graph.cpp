@@ -78,7 +78,7 @@
 #include <utility>
 #include <vector>
 
-#include "hierarchy_reference.hpp"
+#include "ref4.hpp"
 #include "xform_test.hpp"
 
 namespace xf = xform;
@@ -153,6 +153,37 @@ xf::aabb<T> random_box(xt::rng& r) {
 template <class T>
 xf::aabb<T> cube(T x, T y, T z, T half) {
     return xf::aabb<T>::from_center_half_size({x, y, z}, xf::vec3<T>(half));
+}
+
+// ---- long double 4x4 matrices (xt::lmat4 of ref4.hpp: c[column][row], as xform) ----------------
+
+template <class T>
+lmat4 to_lmat4(const xf::mat4<T>& m) {
+    return xt::to_lmatn(m);
+}
+// The length of the translation column.
+ld translation_length(const lmat4& m) { return xt::length(xt::lvec3{m.c[3][0], m.c[3][1], m.c[3][2]}); }
+// The spectral norm ||A||_2 of the linear part A (upper-left 3x3): the square root of the largest
+// eigenvalue of the symmetric A^T A, from the trigonometric solution of its characteristic cubic
+// (O. K. Smith, "Eigenvalues of a symmetric 3 x 3 matrix", CACM 1961).
+ld linear_norm(const lmat4& m) {
+    const xt::lmat3 a = xt::linear_block(m);
+    const xt::lmat3 b = xt::transpose(a) * a;
+    const ld p1 = b.at(0, 1) * b.at(0, 1) + b.at(0, 2) * b.at(0, 2) + b.at(1, 2) * b.at(1, 2);
+    ld hi;
+    if (p1 == 0) {
+        hi = std::fmax(b.at(0, 0), std::fmax(b.at(1, 1), b.at(2, 2)));
+    } else {
+        const ld q = (b.at(0, 0) + b.at(1, 1) + b.at(2, 2)) / 3;
+        const ld p2 = (b.at(0, 0) - q) * (b.at(0, 0) - q) + (b.at(1, 1) - q) * (b.at(1, 1) - q) +
+                      (b.at(2, 2) - q) * (b.at(2, 2) - q) + 2 * p1;
+        const ld p = std::sqrt(p2 / 6);
+        xt::lmat3 c = b;
+        for (int i = 0; i < 3; ++i) c.at(i, i) -= q;
+        const ld r = std::fmax(-1.0L, std::fmin(1.0L, xt::det(c * (1 / p)) / 2));
+        hi = q + 2 * p * std::cos(std::acos(r) / 3);
+    }
+    return std::sqrt(std::fmax(hi, 0.0L));
 }
 
 // ---- long double boxes -----------------------------------------------------------------------
@@ -443,13 +474,13 @@ struct reference {
 
 template <class T>
 void walk(const model<T>& m, std::size_t n, std::vector<std::size_t>& path, const lmat4& w, ld ls, ld ts, reference& out) {
-    const lmat4 l = xt::to_lmat4(m.nodes[n].local);
+    const lmat4 l = to_lmat4(m.nodes[n].local);
     path.push_back(n);
     ref_instance ri;
     ri.path = path;
     ri.world = w * l;
-    ri.translation_scale = ts + ls * xt::length(xt::translation_of(l));
-    ri.linear_scale = ls * xt::linear_norm(l);
+    ri.translation_scale = ts + ls * translation_length(l);
+    ri.linear_scale = ls * linear_norm(l);
     const std::size_t me = out.inst.size();
     out.max_depth = std::max(out.max_depth, path.size() - 1);
     out.inst.push_back(ri);
@@ -466,8 +497,8 @@ template <class T>
 reference walk(const model<T>& m, std::size_t root, const xf::mat4<T>& base) {
     reference out;
     std::vector<std::size_t> path;
-    const lmat4 b = xt::to_lmat4(base);
-    walk(m, root, path, b, xt::linear_norm(b), xt::length(xt::translation_of(b)), out);
+    const lmat4 b = to_lmat4(base);
+    walk(m, root, path, b, linear_norm(b), translation_length(b), out);
     return out;
 }
 
@@ -520,7 +551,7 @@ const box_ref& bounds_ref(const model<T>& m, std::size_t n, std::vector<box_ref>
         const std::size_t c = m.nodes[n].kids[k];
         const box_ref& cb = bounds_ref(m, c, memo);
         if (cb.box.empty) continue;
-        const lmat4 l = xt::to_lmat4(m.nodes[c].local);
+        const lmat4 l = to_lmat4(m.nodes[c].local);
         const ld norm = linear_inf_norm(l), t = max_abs_translation(l);
         b.box = merge(b.box, arvo(l, cb.box));
         b.mag = std::fmax(b.mag, norm * cb.mag + t);
@@ -1279,7 +1310,7 @@ TYPED_TEST(SceneGraph, CachedBoundsContainEveryTransformedCorner) {
             const std::size_t g = ri.path.back();
             if (xf::is_empty(t.s.m.nodes[g].box)) continue;
             lmat4 w;  // L(path[1]) ... L(g)
-            for (std::size_t j = 1; j < ri.path.size(); ++j) w = w * xt::to_lmat4(t.s.m.nodes[ri.path[j]].local);
+            for (std::size_t j = 1; j < ri.path.size(); ++j) w = w * to_lmat4(t.s.m.nodes[ri.path[j]].local);
             for (int c = 0; c < 8; ++c)
                 EXPECT_TRUE(contains_within(got, apply(w, corner_ld(t.s.m.nodes[g].box, c)), tol))
                     << "node " << n << " geometry " << g << " corner " << c;
@@ -1293,8 +1324,8 @@ TYPED_TEST(SceneGraph, CachedBoundsContainEveryTransformedCorner) {
     const xf::mat4<T> base = xf::translation(xf::vec3<T>(5, -5, 1));
     for (const auto& path : {std::vector<handle>(p_root, p_root + 1), std::vector<handle>(p_ac, p_ac + 3),
                              std::vector<handle>(p_bc, p_bc + 3)}) {
-        lmat4 w = xt::to_lmat4(base);
-        for (handle h : path) w = w * xt::to_lmat4(t.s.m.nodes[t.s.m.id(h)].local);
+        lmat4 w = to_lmat4(base);
+        for (handle h : path) w = w * to_lmat4(t.s.m.nodes[t.s.m.id(h)].local);
         const xf::mat4<T> wf = *t.s.g.world(path.data(), path.size(), base);
         const world_box_ref<T> ref = world_box_reference(w, wf, memo[t.s.m.id(path.back())]);
         const xf::aabb<T> got = *t.s.g.world_bounds(path.data(), path.size(), base);
@@ -1308,7 +1339,7 @@ TYPED_TEST(SceneGraph, CachedBoundsContainEveryTransformedCorner) {
             const std::size_t g = ri.path.back();
             if (xf::is_empty(t.s.m.nodes[g].box)) continue;
             lmat4 wg = w;
-            for (std::size_t j = 1; j < ri.path.size(); ++j) wg = wg * xt::to_lmat4(t.s.m.nodes[ri.path[j]].local);
+            for (std::size_t j = 1; j < ri.path.size(); ++j) wg = wg * to_lmat4(t.s.m.nodes[ri.path[j]].local);
             for (int c = 0; c < 8; ++c)
                 EXPECT_TRUE(contains_within(got, apply(wg, corner_ld(t.s.m.nodes[g].box, c)), ref.tol));
         }
@@ -1860,7 +1891,7 @@ TYPED_TEST(SceneGraph, WorldOfABadPathIsEmpty) {
     const handle sub[] = {t.h(t.a), t.h(t.c), t.h(t.e)};
     const std::optional<xf::mat4<T>> w = g.world(sub, 3);
     ASSERT_TRUE(w.has_value());
-    const lmat4 ref = xt::to_lmat4(t.s.m.nodes[t.a].local) * xt::to_lmat4(t.s.m.nodes[t.c].local);
+    const lmat4 ref = to_lmat4(t.s.m.nodes[t.a].local) * to_lmat4(t.s.m.nodes[t.c].local);
     ref_instance ri;
     ri.path = {t.a, t.c, t.e};
     ri.world = ref;
