@@ -5,8 +5,9 @@
 //                sequence of (pre/post, node, depth, path, kind, payload); skip_children skips
 //                exactly the subtree and post-order still comes for the node (the header's rule);
 //                stop from pre or post ends the traversal with no further callback, and
-//                traverse_result reports visited / stopped; inactive children are not visited,
-//                select_child activates exactly one. On random DAGs of 300 nodes (up to ~4000
+//                traverse_result reports visited / stopped; inactive children are not visited;
+//                a switch's children are added active (a group until selected), select_child
+//                leaves exactly one (or none) active. On random DAGs of 300 nodes (up to ~4000
 //                instances, paths ~25 deep) the whole event sequence equals the model's
 //                recursive walk.
 //   stack        in every callback the matrix stack's depth is the path length (push on enter,
@@ -1057,18 +1058,33 @@ TYPED_TEST(SceneGraph, SwitchVisitsAndBoundsOnlyTheSelectedChild) {
     EXPECT_EQ(s.g.child(s.h(sw), 1), s.h(kid[1]));
 }
 
-// The header documents add_switch as "no child active until select_child", while add_child
-// appends active edges whatever the parent's kind (and the graph's behaviour is documented to
-// depend only on the data, never the kind). This asserts the switch's documented rule; enable it
-// once the header settles which one holds.
-TYPED_TEST(SceneGraph, DISABLED_SwitchChildrenAreInactiveUntilSelected) {
+// A switch is a group until you select: its children are added active, like any node's, and
+// traversed and bounded all; select_child then leaves exactly one (or none) active.
+TYPED_TEST(SceneGraph, SwitchChildrenAreAddedActiveUntilSelected) {
     using T = TypeParam;
+    using V = typename xf::scene_graph<T>::visit_type;
     xf::scene_graph<T> g;
-    const handle sw = g.add_switch().value, x = g.add_node().value, y = g.add_node().value;
+    const handle sw = g.add_switch(1).value;
+    const handle x = g.add_geometry(cube<T>(0, 0, 0, 1), 2).value, y = g.add_geometry(cube<T>(5, 0, 0, 1), 3).value;
     ASSERT_EQ(g.add_child(sw, x), scene_status::ok);
     ASSERT_EQ(g.add_child(sw, y), scene_status::ok);
+    EXPECT_EQ(g.is_child_active(sw, 0), std::optional<bool>(true));
+    EXPECT_EQ(g.is_child_active(sw, 1), std::optional<bool>(true));
+    std::vector<std::uint64_t> seen;
+    (void)g.traverse(sw, [&](const V& v) { seen.push_back(v.payload); }, [](const V&) {});
+    EXPECT_EQ(seen, (std::vector<std::uint64_t>{1, 2, 3}));
+    (void)g.update_bounds();
+    EXPECT_TRUE(same_bits(*g.subtree_bounds(sw), xf::merge(cube<T>(0, 0, 0, 1), cube<T>(5, 0, 0, 1))));
+    EXPECT_EQ(g.select_child(sw, 1), scene_status::ok);
     EXPECT_EQ(g.is_child_active(sw, 0), std::optional<bool>(false));
-    EXPECT_EQ(g.is_child_active(sw, 1), std::optional<bool>(false));
+    EXPECT_EQ(g.is_child_active(sw, 1), std::optional<bool>(true));
+    // A child added after the selection is active too (select again to keep one).
+    const handle z = g.add_node(scene_kind::group, 4).value;
+    ASSERT_EQ(g.add_child(sw, z), scene_status::ok);
+    EXPECT_EQ(g.is_child_active(sw, 2), std::optional<bool>(true));
+    seen.clear();
+    (void)g.traverse(sw, [&](const V& v) { seen.push_back(v.payload); }, [](const V&) {});
+    EXPECT_EQ(seen, (std::vector<std::uint64_t>{1, 3, 4}));
 }
 
 // Random DAGs: the traversal's event sequence is the model's recursive walk; the stack is
