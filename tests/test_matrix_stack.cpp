@@ -18,19 +18,7 @@
 // -march=x86-64-v3: one push 1.1 / 1.3 eps, float / double; a chain 0.91 / 0.78 k eps).
 // Everything else is exact (bitwise: memcmp). Seeds: xt::rng streams 101..109 (XFORM_TEST_SEED,
 // printed).
-//
-// GCC 12 at -O3 reports -Wuse-after-free in detail/pod_array.hpp (the destructor's free after
-// try_reserve's realloc, on the path where realloc failed and the old block is still the
-// array's): a false positive that depends on the inlining in this file. Silenced for that header
-// only, where it is first included; remove once pod_array.hpp is restructured.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 12
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wuse-after-free"
-#endif
 #include <xform/matrix_stack.hpp>
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 12
-#pragma GCC diagnostic pop
-#endif
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // xform internals: a growable array of trivially copyable elements whose allocation failure is a
-// return value, not an exception (std::malloc / std::realloc underneath), for the containers
+// return value, not an exception (std::malloc / std::free underneath), for the containers
 // (hierarchy.hpp, scene_graph.hpp) that promise "errors are return values" and must work with
 // -fno-exceptions. Not a public API.
 #ifndef XFORM_DETAIL_POD_ARRAY_HPP
@@ -64,15 +64,19 @@ public:
         if (grown < 8) grown = 8;
         if (grown > max_elements) grown = max_elements;
         const std::size_t target = grown > n ? grown : n;
-        void* p = std::realloc(static_cast<void*>(data_), target * sizeof(T));
+        // malloc, copy, free rather than realloc: the old block stays owned until the new one is
+        // filled, and GCC 12's -Wuse-after-free (at -O3) does not misread realloc's failure path.
+        std::size_t cap = target;
+        void* p = std::malloc(cap * sizeof(T));
         if (!p && target != n) {
-            p = std::realloc(static_cast<void*>(data_), n * sizeof(T));
-            if (p) capacity_ = n;
-        } else if (p) {
-            capacity_ = target;
+            cap = n;
+            p = std::malloc(cap * sizeof(T));
         }
         if (!p) return false;
+        if (size_ != 0) std::memcpy(p, static_cast<const void*>(data_), size_ * sizeof(T));
+        std::free(data_);
         data_ = static_cast<T*>(p);
+        capacity_ = cap;
         return true;
     }
     /// Appends x; false when memory runs out, with the array unchanged.
