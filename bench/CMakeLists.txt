@@ -57,6 +57,16 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/include/xform/interpolate.hpp AND EXISTS ${PROJE
     list(APPEND _xform_bench_sources bench_interpolate.cpp)
     set(_xform_bench_has_interpolate 1)
 endif()
+set(_xform_bench_has_hierarchy 0)
+if(EXISTS ${PROJECT_SOURCE_DIR}/include/xform/hierarchy.hpp)
+    list(APPEND _xform_bench_sources bench_hierarchy.cpp)
+    set(_xform_bench_has_hierarchy 1)
+endif()
+set(_xform_bench_has_scene_graph 0)
+if(EXISTS ${PROJECT_SOURCE_DIR}/include/xform/scene_graph.hpp)
+    list(APPEND _xform_bench_sources bench_scene_graph.cpp)
+    set(_xform_bench_has_scene_graph 1)
+endif()
 set(_xform_bench_has_spline 0)
 if(_xform_bench_has_interpolate AND EXISTS ${PROJECT_SOURCE_DIR}/include/xform/spline.hpp)
     set(_xform_bench_has_spline 1)
@@ -75,6 +85,8 @@ function(xform_add_benchmark name impl)
                                XFORM_BENCH_HAS_EULER=${_xform_bench_has_euler}
                                XFORM_BENCH_HAS_LIE=${_xform_bench_has_lie}
                                XFORM_BENCH_HAS_INTERPOLATE=${_xform_bench_has_interpolate}
+                               XFORM_BENCH_HAS_HIERARCHY=${_xform_bench_has_hierarchy}
+                               XFORM_BENCH_HAS_SCENE_GRAPH=${_xform_bench_has_scene_graph}
                                XFORM_BENCH_HAS_SPLINE=${_xform_bench_has_spline})
 endfunction()
 
@@ -87,14 +99,16 @@ add_custom_target(xform_benchmarks DEPENDS bench_xform bench_glm bench_glm_simd)
 
 # A smoke test (ctest label `bench`): every benchmark of the three binaries runs briefly, its
 # outputs are finite, and xform's results agree with GLM's (checksums, scripts/bench_table.py
-# --check). The times it prints mean nothing; scripts/bench.sh measures.
+# --check). The times it prints mean nothing; scripts/bench.sh measures. The hierarchy and
+# scene-graph ops run one pass each (--max_passes=1), but still build their 1M-node fixtures:
+# about 20 s of the test on two cores.
 if(BUILD_TESTING OR XFORM_BUILD_TESTS OR XFORM_BUILD_EXAMPLES)
     find_package(Python3 COMPONENTS Interpreter QUIET)
     if(Python3_Interpreter_FOUND)
         add_test(NAME bench.smoke
                  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/bench_table.py --check
                          --run $<TARGET_FILE:bench_xform> $<TARGET_FILE:bench_glm> $<TARGET_FILE:bench_glm_simd>
-                         -- --benchmark_min_time=0.002 --pool_blocks=2)
+                         -- --benchmark_min_time=0.002 --pool_blocks=2 --max_passes=1)
         set_tests_properties(bench.smoke PROPERTIES LABELS bench TIMEOUT 120)
     endif()
 endif()

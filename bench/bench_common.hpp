@@ -443,6 +443,12 @@ inline void clear_avx_upper() noexcept {
 std::size_t& pool_blocks() noexcept;
 /// The cost of one clock read, subtracted from each timed pass (measured at startup).
 double timer_overhead_s() noexcept;
+/// The cap on the fixed pass counts of the hierarchy and scene-graph ops (--max_passes=N; 0: none).
+std::int64_t& max_passes() noexcept;
+/// The passes per repetition of an op that runs a fixed number (`fixed`), capped by --max_passes.
+inline std::int64_t fixed_passes(std::int64_t fixed) noexcept {
+    return max_passes() > 0 && max_passes() < fixed ? max_passes() : fixed;
+}
 
 /// Bytes past a 64-byte boundary at which every working buffer starts (default 0;
 /// --buffer_offset=N, N = 0, 16, 32 or 48): 16 to 48 give the alignments malloc returns.
@@ -744,6 +750,8 @@ void register_transforms();
 void register_euler();
 void register_lie();
 void register_interpolate();
+void register_hierarchy();
+void register_scene_graph();
 /// Context printed with the results (compiler, flags, CPU, implementation, seed...).
 void add_context();
 

@@ -3,7 +3,9 @@
 // Own flags: --pool_blocks=N sets the blocks of 1024 items in each op's input pool (default 64;
 // --pool_blocks=1 repeats the same 1024 items and shows what the branch predictor learns);
 // --buffer_offset=N starts every working buffer N bytes (0, 16, 32, 48; default 0) past a
-// 64-byte boundary (16-48: the alignments malloc gives an array of mat4).
+// 64-byte boundary (16-48: the alignments malloc gives an array of mat4); --max_passes=N caps the
+// fixed pass counts of the hierarchy and scene-graph ops (which ignore --benchmark_min_time) at N,
+// for smoke runs.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -25,6 +27,11 @@ std::size_t& pool_blocks() noexcept {
 std::size_t& buffer_offset() noexcept {
     static std::size_t offset = 0;
     return offset;
+}
+
+std::int64_t& max_passes() noexcept {
+    static std::int64_t cap = 0;
+    return cap;
 }
 
 namespace {
@@ -107,7 +114,8 @@ void add_context() {
 } // namespace bench
 
 int main(int argc, char** argv) {
-    // Take --pool_blocks=N out of argv before Google Benchmark sees it.
+    // Take the harness's own flags out of argv before Google Benchmark sees them (and before the
+    // benchmarks are registered: --max_passes applies at registration).
     int out = 1;
     for (int i = 1; i < argc; ++i) {
         if (std::strncmp(argv[i], "--pool_blocks=", 14) == 0) {
@@ -124,6 +132,13 @@ int main(int argc, char** argv) {
                 return 1;
             }
             bench::buffer_offset() = static_cast<std::size_t>(offset);
+        } else if (std::strncmp(argv[i], "--max_passes=", 13) == 0) {
+            const long cap = std::strtol(argv[i] + 13, nullptr, 10);
+            if (cap <= 0) {
+                std::fprintf(stderr, "bad --max_passes (>= 1): %s\n", argv[i]);
+                return 1;
+            }
+            bench::max_passes() = cap;
         } else {
             argv[out++] = argv[i];
         }
@@ -145,6 +160,12 @@ int main(int argc, char** argv) {
 #endif
 #if XFORM_BENCH_HAS_INTERPOLATE
     bench::register_interpolate();
+#endif
+#if XFORM_BENCH_HAS_HIERARCHY
+    bench::register_hierarchy();
+#endif
+#if XFORM_BENCH_HAS_SCENE_GRAPH
+    bench::register_scene_graph();
 #endif
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -9,8 +9,10 @@
 # libbenchmark-dev python3 binutils, and clang-16 for --cxx clang++-16), as root or through sudo.
 # Output: the table on stdout and in <build dir>/bench_table.md; the raw results (Google Benchmark
 # JSON, one file per op and implementation) and console logs in <build dir>/results/.
-# A full run (68 ops, 16 of them xform only) takes about 3 minutes on two cores when the binaries
-# are built (3-4 minutes with a rebuild).
+# A full run (107 ops, 36 of them xform only) takes about 5 to 6 minutes on two cores when the
+# binaries are built: about 3 for the 68 ops of the core, rotation, transforms, Euler, Lie and
+# interpolation sources, 2 to 2.5 for the 39 hierarchy and scene-graph ops (fixed pass counts;
+# building their 1M-node fixtures takes most of it). A rebuild adds about a minute.
 #
 # Options:
 #   --cxx COMPILER      C++ compiler (default: c++, i.e. GCC 12 on Debian 12)
@@ -21,7 +23,9 @@
 #   --filter REGEX      run only the benchmarks matching REGEX (Google Benchmark syntax)
 #   --buffer-offset N   start the timed loops' buffers N bytes past a 64-byte boundary (0, 16, 32,
 #                       48; default 0, cache-line aligned; 16-48 are what malloc may return)
-#   --quick             --reps 3 --min-time 0.02: a fast smoke run (numbers are rougher)
+#   --quick             --reps 3 --min-time 0.02, and at most 2 passes per repetition for the
+#                       hierarchy and scene-graph ops (which run fixed pass counts): a fast smoke
+#                       run (numbers are rougher)
 #   -h, --help          this text
 set -euo pipefail
 
@@ -35,6 +39,7 @@ REPS=5
 MIN_TIME=0.1
 FILTER=""
 BUFFER_OFFSET=0
+MAX_PASSES=""
 
 usage() { sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; }
 
@@ -47,7 +52,7 @@ while [ $# -gt 0 ]; do
         --min-time) MIN_TIME=$2; shift 2 ;;
         --filter) FILTER=$2; shift 2 ;;
         --buffer-offset) BUFFER_OFFSET=$2; shift 2 ;;
-        --quick) REPS=3; MIN_TIME=0.02; shift ;;
+        --quick) REPS=3; MIN_TIME=0.02; MAX_PASSES=2; shift ;;
         -h|--help) usage; exit 0 ;;
         *) echo "bench.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
     esac
@@ -101,6 +106,7 @@ echo "== demo (examples/demo.cpp)"
 # ---- benchmarks ----------------------------------------------------------------------------------
 ARGS=("--benchmark_repetitions=$REPS" --benchmark_report_aggregates_only=true
       "--benchmark_min_time=$MIN_TIME" --benchmark_min_warmup_time=0.01 "--buffer_offset=$BUFFER_OFFSET")
+if [ -n "$MAX_PASSES" ]; then ARGS+=("--max_passes=$MAX_PASSES"); fi
 
 # Interleaved: for each op, the three binaries run back to back (in a rotating order), so that a
 # change of load on a shared machine hits the implementations of an op alike.

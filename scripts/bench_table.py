@@ -4,16 +4,20 @@
 Reads the Google Benchmark JSON of bench_xform, bench_glm and bench_glm_simd (files given on the
 command line), or runs the binaries itself (--run BIN...), pairs benchmarks named
 `<op>/<impl>` (impl: xform, glm, glm_simd; Google Benchmark's own suffixes such as
-`/manual_time` and `_median` are ignored), and prints:
+`/manual_time`, `/iterations:N` and `_median` are ignored), and prints:
 
     | op | xform ns | glm ns | glm_simd ns | xform / best GLM |
 
 with medians over repetitions of the time per item (ns), the CPU, compiler and flags of the
-binaries, and notes: ops whose output checksums disagree between implementations, and ops whose
-timed loop was interrupted often. Ops labelled "xform only" (GLM has no equivalent) have no GLM
-results; ops named `<op>_d` are the double precision variants of `<op>`. With --calls it also
-disassembles the binaries (objdump) and reports how each timed loop was compiled: the widest
-vector registers it uses and the functions it still calls out of line (an op GCC did not inline).
+binaries, and notes: ops whose output checksums disagree between implementations (relative
+tolerance --tolerance, or the op's own counter chk_tol where larger), and ops whose timed loop
+was interrupted often. When some op reports the counter `recomputed` (the hierarchy and
+scene-graph ops: the fraction of the outputs recomputed per pass) the table has a column for it.
+Ops labelled "xform only" (GLM has no equivalent) have no GLM results; ops named `<op>_d` are
+the double precision variants of `<op>`. With --calls it also disassembles the binaries
+(objdump) and reports how each timed loop was compiled: the widest vector registers it uses and
+the functions it still calls out of line (an op GCC did not inline); for the hierarchy and
+scene-graph passes, which call into the library, the library functions they reach are followed.
 
 Examples:
     scripts/bench_table.py build/bench/bench_xform.json build/bench/bench_glm.json \\
@@ -35,15 +39,20 @@ import tempfile
 IMPLS = ("xform", "glm", "glm_simd")
 GLM_IMPLS = ("glm", "glm_simd")
 XFORM_ONLY = "xform only"  # the label of the ops only bench_xform registers (bench_common.hpp)
-SUFFIXES = ("/manual_time", "/real_time", "/process_time")
+# Google Benchmark's own name components after <op>/<impl>: the timing, and settings fixed at
+# registration (the hierarchy and scene-graph ops run a fixed number of passes: /iterations:N).
+SUFFIX_RE = re.compile(r"/(manual_time|real_time|process_time|iterations:\d+|repeats:\d+|min_time:[0-9.e+-]+s?"
+                       r"|min_warmup_time:[0-9.e+-]+s?|threads:\d+)$")
 
 
 def split_name(run_name):
     """'mat4_mul/xform/manual_time' -> ('mat4_mul', 'xform'); None if not <op>/<impl>."""
     name = run_name
-    for s in SUFFIXES:
-        if name.endswith(s):
-            name = name[: -len(s)]
+    while True:
+        stripped = SUFFIX_RE.sub("", name)
+        if stripped == name:
+            break
+        name = stripped
     if "/" not in name:
         return None
     op, impl = name.rsplit("/", 1)
@@ -71,6 +80,8 @@ class Result:
         self.cv = None          # coefficient of variation over the repetitions
         self.error = None
         self.label = ""
+        self.chk_tol = None     # the op's own checksum tolerance (counter chk_tol), if it sets one
+        self.recomputed = None  # counter `recomputed` (hierarchy and scene-graph ops)
 
 
 def load(doc):
@@ -119,6 +130,8 @@ def load(doc):
             r.checksum = src.get("checksum")
             r.chk_scale = src.get("chk_scale")
             r.label = src.get("label", "")
+            r.chk_tol = src.get("chk_tol")
+            r.recomputed = src.get("recomputed")
         results[key] = r
     return results, doc.get("context", {})
 
@@ -140,7 +153,11 @@ def run_binaries(binaries, extra):
 
 FUNC_RE = re.compile(r"^[0-9a-f]+ <(.*)>:$")
 OP_RE = re.compile(r"bench::ops::(\w+)")
-KERNEL_RE = re.compile(r"bench::(map1|map2|map_fixed|chain)<")
+KERNEL_RE = re.compile(r"bench::(map1|map2|map_fixed|chain|hier_pass|scene_pass)<")
+# The hierarchy and scene-graph passes call into the library (update_worlds, traverse...): for
+# them the library functions reached out of line are followed too.
+PASS_RE = re.compile(r"bench::(hier_pass|scene_pass)<")
+TARGET_RE = re.compile(r"\s(call|jmp)\s+[0-9a-f]+ <(.*)>$")
 LIBM = ("sqrtf", "sinf", "cosf", "sincosf", "acosf", "asinf", "atan2f", "atanf", "tanf", "expf", "logf", "sqrt",
         "sin", "cos", "sincos", "acos", "asin", "atan2", "hypotf", "hypot",
         "powf", "exp", "log", "pow")
@@ -171,6 +188,16 @@ def short_callee(text):
 
 
 ARITH_RE = re.compile(r"\s(v?(?:fn?m(?:add|sub)\w*|mul|add|sub|div|sqrt|min|max|rsqrt|rcp)(p[sd]|s[sd]))\s+(.*)$")
+WIDTH_RANK = {"scalar": 0, "xmm": 1, "ymm": 2, "zmm": 3}
+
+
+def base_name(name):
+    return re.sub(r" \[clone [^\]]*\]", "", name)
+
+
+def follow(name):
+    """Whether a pass kernel's callee is library code whose own calls are followed."""
+    return "@plt" not in name and ("xform::" in name or "glm::" in name or "bench::impl::" in name)
 
 
 def disassemble(exe):
@@ -180,18 +207,19 @@ def disassemble(exe):
         return None
     text = subprocess.run([objdump, "-d", "-C", "--no-show-raw-insn", exe], check=True, capture_output=True,
                           text=True).stdout
-    out = {}
+    # Every function: its widest packed float arithmetic, the functions it calls, and the other
+    # functions it jumps to (tail calls), in order of appearance.
+    funcs = {}
+    order = []
     cur = None
     for line in text.splitlines():
         m = FUNC_RE.match(line)
         if m:
             name = m.group(1)
-            cur = None
-            if KERNEL_RE.search(name):
-                op = OP_RE.search(name)
-                if op:
-                    cur = {"width": "scalar", "calls": []}
-                    out[op.group(1)] = cur
+            cur = {"width": "scalar", "calls": [], "jumps": []}
+            funcs[name] = cur
+            order.append(name)
+            cur_base = base_name(name)
             continue
         if cur is None:
             continue
@@ -202,16 +230,60 @@ def disassemble(exe):
         if a:
             if a.group(2).startswith("p"):
                 reg = "zmm" if "%zmm" in a.group(3) else ("ymm" if "%ymm" in a.group(3) else "xmm")
-                rank = {"scalar": 0, "xmm": 1, "ymm": 2, "zmm": 3}
-                if rank[reg] > rank[cur["width"]]:
+                if WIDTH_RANK[reg] > WIDTH_RANK[cur["width"]]:
                     cur["width"] = reg
-        if re.search(r"\scall\s", line):
-            callee = short_callee(line.split("call", 1)[1])
-            if callee in ("__clang_call_terminate", "std::terminate"):
+        t = TARGET_RE.search(line)
+        if t:
+            target = t.group(2)
+            if t.group(1) == "call":
+                if target not in cur["calls"]:
+                    cur["calls"].append(target)
+            elif not re.search(r"\+0x[0-9a-f]+$", target) and base_name(target) != cur_base:
+                if target not in cur["jumps"]:
+                    cur["jumps"].append(target)
+        elif re.search(r"\scall\s", line):
+            target = "raw:" + line.split("call", 1)[1]  # an indirect call
+            if target not in cur["calls"]:
+                cur["calls"].append(target)
+    out = {}
+    for name in order:
+        if not KERNEL_RE.search(name):
+            continue
+        op = OP_RE.search(name)
+        if not op:
+            continue
+        info = funcs[name]
+        width = info["width"]
+        if PASS_RE.search(name):
+            # Breadth first through the library functions the pass reaches out of line.
+            reached, queue, seen = [], list(info["calls"] + info["jumps"]), {name}
+            depth = {c: 1 for c in queue}
+            while queue:
+                callee = queue.pop(0)
+                if callee in seen:
+                    continue
+                seen.add(callee)
+                reached.append(callee)
+                sub = funcs.get(callee)
+                if sub is None or not follow(callee) or depth[callee] >= 6:
+                    continue
+                if WIDTH_RANK[sub["width"]] > WIDTH_RANK[width]:
+                    width = sub["width"]
+                for c in sub["calls"] + sub["jumps"]:
+                    if c not in seen and c not in depth:
+                        depth[c] = depth[callee] + 1
+                        queue.append(c)
+        else:
+            reached = info["calls"]
+        calls = []
+        for callee in reached:
+            short = short_callee(callee[4:] if callee.startswith("raw:") else "<%s>" % callee)
+            if short in ("__clang_call_terminate", "std::terminate"):
                 continue  # a noexcept landing pad, never taken
-            if callee not in cur["calls"]:
-                cur["calls"].append(callee)
-    return {k: (("packed " + v["width"]) if v["width"] != "scalar" else "scalar", v["calls"]) for k, v in out.items()}
+            if short not in calls:
+                calls.append(short)
+        out[op.group(1)] = (("packed " + width) if width != "scalar" else "scalar", calls)
+    return out
 
 
 # ---- table ----------------------------------------------------------------------------------------
@@ -288,8 +360,14 @@ def main():
     lines.append("")
     lines.append("Median time per item, ns (lower is better); ratio < 1: xform is faster than the best GLM.")
     lines.append("")
-    lines.append("| op | xform ns | glm ns | glm_simd ns | xform / best GLM |")
-    lines.append("|---|---:|---:|---:|---:|")
+    # The hierarchy and scene-graph ops report the fraction of the outputs recomputed per pass.
+    with_recomputed = any(r.recomputed is not None for r in results.values())
+    if with_recomputed:
+        lines.append("| op | xform ns | glm ns | glm_simd ns | xform / best GLM | recomputed |")
+        lines.append("|---|---:|---:|---:|---:|---:|")
+    else:
+        lines.append("| op | xform ns | glm ns | glm_simd ns | xform / best GLM |")
+        lines.append("|---|---:|---:|---:|---:|")
     notes = []
     failures = []
     xform_only = []
@@ -304,15 +382,21 @@ def main():
         only = x is not None and x.label == XFORM_ONLY
         if only:
             xform_only.append(op)
-        lines.append("| %s | %s | %s | %s | %s |" % (label, fmt_ns(row["xform"]), fmt_ns(row["glm"]),
-                                                     fmt_ns(row["glm_simd"]), ratio))
+        cells = [label, fmt_ns(row["xform"]), fmt_ns(row["glm"]), fmt_ns(row["glm_simd"]), ratio]
+        if with_recomputed:
+            rec = [row[i].recomputed for i in IMPLS if row[i] is not None and row[i].recomputed is not None]
+            cells.append("%.3g" % rec[0] if rec else "-")
+        lines.append("| " + " | ".join(cells) + " |")
         # checks
         have = [(i, row[i]) for i in IMPLS if row[i] is not None and row[i].checksum is not None]
         if len(have) > 1:
             ref_impl, ref = have[0]
             for impl, r in have[1:]:
                 scale = max(abs(ref.chk_scale or 0), abs(r.chk_scale or 0), 1e-30)
-                if abs(r.checksum - ref.checksum) > args.tolerance * scale:
+                # an op may widen the tolerance for itself (counter chk_tol: float hierarchies
+                # 30000 levels deep, where rounding differences compound)
+                tolerance = max(args.tolerance, ref.chk_tol or 0, r.chk_tol or 0)
+                if abs(r.checksum - ref.checksum) > tolerance * scale:
                     failures.append(op)
                     notes.append("- %s: output checksum of %s (%.6g) differs from %s's (%.6g): the results disagree"
                                  % (op, impl, r.checksum, ref_impl, ref.checksum))
@@ -388,6 +472,11 @@ def main():
             lines.append("")
             lines.append("How each timed loop is compiled (objdump of its noinline loop): the widest packed "
                          "float arithmetic (scalar: none), and the calls left out of line:")
+            if any(o.startswith(("hier_", "scene_")) for o in ops):
+                lines.append("")
+                lines.append("(The hierarchy and scene-graph passes, `bench::hier_pass` and `bench::scene_pass`, call into "
+                             "the library: for them the library functions reached out of line, calls and tail calls, "
+                             "are followed, the width is the widest among them, and every function reached is listed.)")
             lines.append("")
             lines.append("| op | " + " | ".join(i for i in IMPLS if i in dis) + " |")
             lines.append("|---|" + "---|" * len([i for i in IMPLS if i in dis]))
