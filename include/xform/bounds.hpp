@@ -427,14 +427,20 @@ namespace detail {
 // out.lo_i = sum_j min(m_ij lo_j, m_ij hi_j) + t_i, out.hi_i likewise with max. Summed in the
 // order transform_point sums (columns 0, 1, 2, then the translation), so in the absence of
 // fused multiply-add each bound equals, exactly, the transformed coordinate of one corner. A
-// zero entry contributes exactly zero (also against an infinite face).
+// zero entry contributes exactly zero (also against an infinite face). A NaN product (a NaN
+// entry, or an infinite one against a zero coordinate) makes its row's bounds NaN.
+//
+// Two paths with the same results. The fast one has no branch on the entries (their signs are
+// random for a rotated matrix, and branches on them mispredict: this kernel runs once per node
+// in every bounds update): plain compare-selects (minss / maxss), zero entries included, which
+// is exact while everything is finite (0 * x = +-0 leaves a sum that starts at +0 unchanged).
+// When a bound comes out infinite or NaN, the careful path recomputes the box with the zero
+// entries skipped and NaN products kept.
 template <class B, class M>
-XFORM_HD constexpr B transform_box_arvo(const M& m, const B& b) noexcept {
+XFORM_HD constexpr B transform_box_arvo_careful(const M& m, const B& b) noexcept {
     using T = typename B::value_type;
     using V = typename B::vec_type;
     constexpr int n = B::dim;
-    if (has_nan(b)) return nan_box<B>();
-    if (is_empty(b)) return B::empty();
     V lo, hi;
     for (int i = 0; i < n; ++i) {
         T s_lo = T(0), s_hi = T(0);
@@ -448,6 +454,33 @@ XFORM_HD constexpr B transform_box_arvo(const M& m, const B& b) noexcept {
         lo[i] = s_lo + m[n][i];
         hi[i] = s_hi + m[n][i];
     }
+    return B::from_lo_hi(lo, hi);
+}
+template <class T>
+XFORM_HD XFORM_INLINE constexpr void arvo_term(T mij, T lo, T hi, T& s_lo, T& s_hi) noexcept {
+    const T a = mij * lo, c = mij * hi;
+    s_lo += c < a ? c : a;
+    s_hi += a < c ? c : a;
+}
+template <class B, class M>
+XFORM_HD XFORM_INLINE constexpr B transform_box_arvo(const M& m, const B& b) noexcept {
+    using T = typename B::value_type;
+    using V = typename B::vec_type;
+    constexpr int n = B::dim;
+    if (has_nan(b)) return nan_box<B>();
+    if (is_empty(b)) return B::empty();
+    V lo, hi;
+    T residue = T(0);  // 0 while every bound is finite; x - x is NaN for an infinite or NaN x
+    for (int i = 0; i < n; ++i) {
+        T s_lo = T(0), s_hi = T(0);
+        arvo_term(m[0][i], b.lo[0], b.hi[0], s_lo, s_hi);
+        arvo_term(m[1][i], b.lo[1], b.hi[1], s_lo, s_hi);
+        if constexpr (n == 3) arvo_term(m[2][i], b.lo[2], b.hi[2], s_lo, s_hi);
+        lo[i] = s_lo + m[n][i];
+        hi[i] = s_hi + m[n][i];
+        residue += (lo[i] - lo[i]) + (hi[i] - hi[i]);
+    }
+    if (!(residue == T(0))) return transform_box_arvo_careful(m, b);
     return B::from_lo_hi(lo, hi);
 }
 

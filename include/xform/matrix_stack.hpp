@@ -42,15 +42,15 @@ public:
 
     /// Saves the top and makes it top * m (m applies first). False when memory runs out (the
     /// stack is then unchanged).
-    [[nodiscard]] bool push(const matrix_type& m) noexcept {
-        if (depth_ == levels_.size() && !levels_.try_push_back(matrix_type{})) return false;
+    [[nodiscard]] XFORM_INLINE bool push(const matrix_type& m) noexcept {
+        if (depth_ == levels_.size() && !grow()) return false;
         levels_[depth_] = top() * m;
         ++depth_;
         return true;
     }
     /// Saves the top and makes it m itself (a precomputed product). False when memory runs out.
-    [[nodiscard]] bool push_replace(const matrix_type& m) noexcept {
-        if (depth_ == levels_.size() && !levels_.try_push_back(matrix_type{})) return false;
+    [[nodiscard]] XFORM_INLINE bool push_replace(const matrix_type& m) noexcept {
+        if (depth_ == levels_.size() && !grow()) return false;
         levels_[depth_] = m;
         ++depth_;
         return true;
@@ -75,6 +75,9 @@ public:
     }
 
 private:
+    // One more level of storage (the cold path of push, kept out of the inlined body).
+    bool grow() noexcept { return levels_.try_push_back(matrix_type{}); }
+
     matrix_type base_{};
     detail::pod_array<matrix_type> levels_;  // levels_[k] is level k + 1; size() is the high-water mark
     std::size_t depth_ = 0;
