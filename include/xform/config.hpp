@@ -67,18 +67,22 @@
 // ---------------------------------------------------------------------------------------------
 // XFORM_INLINE forces inlining of the small hot operators (vector arithmetic, matrix and
 // quaternion products), which GCC at -O2 and Clang otherwise keep out of line inside larger
-// products. XFORM_COLD marks rarely taken fallbacks (under/overflow rescaling) so they stay out
+// products (XFORM_INLINE_LAMBDA, after a lambda's parameter list, does the same for the
+// helper lambdas of a loop). XFORM_COLD marks rarely taken fallbacks (under/overflow rescaling) so they stay out
 // of the hot path.
 // ---------------------------------------------------------------------------------------------
 #if defined(__CUDACC__)
 #define XFORM_INLINE __forceinline__
 #define XFORM_COLD __noinline__
+#define XFORM_INLINE_LAMBDA
 #elif defined(__GNUC__) || defined(__clang__)
 #define XFORM_INLINE inline __attribute__((always_inline))
 #define XFORM_COLD __attribute__((cold, noinline))
+#define XFORM_INLINE_LAMBDA __attribute__((always_inline))
 #else
 #define XFORM_INLINE inline
 #define XFORM_COLD
+#define XFORM_INLINE_LAMBDA
 #endif
 
 // ---------------------------------------------------------------------------------------------

@@ -576,7 +576,7 @@ public:
         stack.reset(base);
         detail::pod_array<frame> frames;
         detail::pod_array<scene_node> path;
-        auto enter = [&](std::uint32_t s) -> int {  // 0 proceed, 1 skip children, 2 stop, 3 oom
+        auto enter = [&](std::uint32_t s) XFORM_INLINE_LAMBDA -> int {  // 0 proceed, 1 skip children, 2 stop, 3 oom
             const std::size_t d = stack.depth();  // == frames.size() == path.size()
             if (!(frames.try_push_back(frame{s, nodes_[s].first_child}) && path.try_push_back(handle_of(s)) &&
                   stack.push(nodes_[s].local))) {
@@ -595,7 +595,7 @@ public:
                 return a == visit_action::proceed ? 0 : a == visit_action::skip_children ? 1 : 2;
             }
         };
-        auto leave = [&]() -> bool {  // false: stop
+        auto leave = [&]() XFORM_INLINE_LAMBDA -> bool {  // false: stop
             const std::uint32_t s = frames[frames.size() - 1].slot;
             const visit_type v{path[path.size() - 1], nodes_[s].kind, nodes_[s].payload, nodes_[s].local_box,
                                stack, path.data(), path.size()};
