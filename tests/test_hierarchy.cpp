@@ -1798,6 +1798,48 @@ TYPED_TEST(HierarchyScalar, TrsRefusesShearedWorldKeepingEdits) {
     EXPECT_TRUE(g.parent(gb).is_null());
 }
 
+// A zero scale is a TRS too: a flattened node (scale (2, 0, 1)) moves with keep_world, to a root
+// and under a turned parent, and keeps its world (the decomposition reports `singular`, but its
+// parts give the matrix back); its flattened world stays flat. A sheared singular world is still
+// refused.
+TYPED_TEST(HierarchyScalar, TrsZeroScaleWorldKeepingEditsAreTaken) {
+    using T = TypeParam;
+    using L = xf::trs<T>;
+    SCOPED_TRACE(xt::seed_trace());
+    xf::hierarchy<L> h;
+    L turned;
+    turned.rotation = xf::quat_from_axis_angle(xf::vec3<T>(T(0), T(0), T(1)), T(0.5));
+    turned.translation = {T(1), T(2), T(0)};
+    L flat;
+    flat.scale = {T(2), T(0), T(1)};
+    flat.translation = {T(1), T(2), T(3)};
+    const node_handle p = h.add(L{}).value;
+    const node_handle q = h.add(turned).value;
+    const node_handle a = h.add(flat, p).value;
+    h.update();
+    const xf::mat4<T> before = *h.world(a);
+    ASSERT_EQ(h.reparent(a, node_handle{}, reparent_policy::keep_world), hierarchy_status::ok);
+    h.update();
+    EXPECT_TRUE(xf::approx_equal(*h.world(a), before, 8)) << "to a root";
+    EXPECT_EQ(h.local(a)->scale.y, T(0));
+    ASSERT_EQ(h.reparent(a, q, reparent_policy::keep_world), hierarchy_status::ok);
+    h.update();
+    EXPECT_TRUE(xf::approx_equal(*h.world(a), before, 8)) << "under a turned parent";
+    EXPECT_EQ(h.world(a)->operator[](1).x, T(0));  // the y column of a flattened world stays 0
+    // Sheared and singular: scale (2, 1, 0), turned, under a non-uniform parent: the world's
+    // x and y columns are not perpendicular (a zero column alone would be a TRS); refused.
+    L stretched;
+    stretched.scale = {T(1), T(3), T(1)};
+    L flat_turned = flat;
+    flat_turned.scale = {T(2), T(1), T(0)};
+    flat_turned.rotation = turned.rotation;
+    const node_handle s = h.add(stretched).value;
+    const node_handle b = h.add(flat_turned, s).value;
+    h.update();
+    expect_refused(h, {p, q, a, s, b}, hierarchy_status::not_representable, "reparent keep_world, sheared singular world",
+                   [&](xf::hierarchy<L>& g) { return g.reparent(b, node_handle{}, reparent_policy::keep_world); });
+}
+
 // =====================================================================================================
 // 8. Handles and generations
 // =====================================================================================================

@@ -175,7 +175,10 @@ XFORM_INLINE mat4<T> root_world(const mat4<T>& l) noexcept { return l; }
 template <class T>
 inline bool local_from_matrix(const mat4<T>& m, T tol_eps, trs<T>& out) noexcept {
     const trs_result<T> r = to_trs(m, reflection_policy::negate_z, tol_eps);
-    if (!r.exact()) return false;
+    // A zero scale (status singular) is a TRS too when the parts give the matrix back.
+    const bool holds = r.exact() || (r.status == decompose_status::singular && !r.sheared &&
+                                     approx_equal(to_mat4(r.value), m, tol_eps));
+    if (!holds) return false;
     out = r.value;
     return true;
 }
@@ -681,8 +684,10 @@ public:
         return mul_transpose(linear_part(world_[i]), n);
     }
 
-    /// The node's own local bounds in world space as of the last update: transform_box(world,
-    /// local_bounds) (empty when it has none); empty optional for a bad handle.
+    /// The node's own local bounds in world space: transform_box(world, local_bounds), with the
+    /// world of the last update and the local bounds as they are now (set_local_bounds shows at
+    /// once; a moved node's box moves at the next update); the empty box when it has none, an
+    /// empty optional for a bad handle. subtree_bounds, a cached union, changes only at update.
     [[nodiscard]] std::optional<box_type> world_bounds(node_handle h) const noexcept {
         const std::uint32_t i = index_of(h);
         if (i == no_index) return std::nullopt;
