@@ -37,17 +37,6 @@ constexpr T inf_v = std::numeric_limits<T>::infinity();
 template <class T>
 constexpr T nan_v = std::numeric_limits<T>::quiet_NaN();
 
-template <class T>
-T uni(xt::rng& r, ld lo, ld hi) {
-    return static_cast<T>(r.uniform(lo, hi));
-}
-template <class T>
-xf::vec3<T> uvec3(xt::rng& r, ld lo, ld hi) {
-    const T x = uni<T>(r, lo, hi);  // one draw per statement: a fixed order
-    const T y = uni<T>(r, lo, hi);
-    const T z = uni<T>(r, lo, hi);
-    return {x, y, z};
-}
 // A random index in [0, n).
 std::size_t pick(xt::rng& r, std::size_t n) {
     const std::size_t k = static_cast<std::size_t>(r.uniform(0, static_cast<ld>(n)));
@@ -87,19 +76,19 @@ xf::aabb<T> regime_box(xt::rng& r, regime g, const std::vector<xf::vec3<T>>& clu
     switch (g) {
     case regime::spread:
     case regime::identical: {
-        const V c = uvec3<T>(r, -1000, 1000);
-        return xf::aabb<T>::from_center_half_size(c, uvec3<T>(r, 0, 30));
+        const V c = xt::uniform_vec3<T>(r, -1000, 1000);
+        return xf::aabb<T>::from_center_half_size(c, xt::uniform_vec3<T>(r, 0, 30));
     }
     case regime::clustered: {
         const V k = clusters[pick(r, clusters.size())];
         const T dx = static_cast<T>(5 * r.normal());
         const T dy = static_cast<T>(5 * r.normal());
         const T dz = static_cast<T>(5 * r.normal());
-        return xf::aabb<T>::from_center_half_size(k + V(dx, dy, dz), uvec3<T>(r, 0, 3));
+        return xf::aabb<T>::from_center_half_size(k + V(dx, dy, dz), xt::uniform_vec3<T>(r, 0, 3));
     }
     case regime::flat: {  // flat in one axis; one in five a segment, one in ten a point
-        const V c = uvec3<T>(r, -100, 100);
-        V h = uvec3<T>(r, 0, 10);
+        const V c = xt::uniform_vec3<T>(r, -100, 100);
+        V h = xt::uniform_vec3<T>(r, 0, 10);
         const ld u = r.uniform();
         if (u < 0.1L) {
             h = V(T(0));
@@ -110,12 +99,12 @@ xf::aabb<T> regime_box(xt::rng& r, regime g, const std::vector<xf::vec3<T>>& clu
         }
         return xf::aabb<T>::from_lo_hi(c - h, c + h);
     }
-    case regime::same_center: return xf::aabb<T>::from_center_half_size(V(1, 2, 3), uvec3<T>(r, 0, 50));
+    case regime::same_center: return xf::aabb<T>::from_center_half_size(V(1, 2, 3), xt::uniform_vec3<T>(r, 0, 50));
     case regime::grid: {  // integer faces in [-8, 8]: shared faces, edges and corners everywhere
         V lo, hi;
         for (int i = 0; i < 3; ++i) {
-            const T a = std::floor(uni<T>(r, -8, 9));
-            const T b = std::floor(uni<T>(r, -8, 9));
+            const T a = std::floor(xt::uniform_t<T>(r, -8, 9));
+            const T b = std::floor(xt::uniform_t<T>(r, -8, 9));
             lo[i] = std::min(a, b);
             hi[i] = std::max(a, b);
         }
@@ -123,7 +112,7 @@ xf::aabb<T> regime_box(xt::rng& r, regime g, const std::vector<xf::vec3<T>>& clu
     }
     case regime::infinite: {  // a spread box whose faces go to infinity with probability 0.3 each
         if (r.uniform() < 0.02L) return xf::aabb<T>::infinite();
-        xf::aabb<T> b = xf::aabb<T>::from_center_half_size(uvec3<T>(r, -100, 100), uvec3<T>(r, 0, 10));
+        xf::aabb<T> b = xf::aabb<T>::from_center_half_size(xt::uniform_vec3<T>(r, -100, 100), xt::uniform_vec3<T>(r, 0, 10));
         for (int i = 0; i < 3; ++i) {
             if (r.uniform() < 0.3L) b.lo[i] = -inf_v<T>;
             if (r.uniform() < 0.3L) b.hi[i] = inf_v<T>;
@@ -137,7 +126,7 @@ xf::aabb<T> regime_box(xt::rng& r, regime g, const std::vector<xf::vec3<T>>& clu
 template <class T>
 std::vector<xf::vec3<T>> make_clusters(xt::rng& r) {
     std::vector<xf::vec3<T>> c;
-    for (int k = 0; k < 8; ++k) c.push_back(uvec3<T>(r, -1000, 1000));
+    for (int k = 0; k < 8; ++k) c.push_back(xt::uniform_vec3<T>(r, -1000, 1000));
     return c;
 }
 
@@ -163,7 +152,7 @@ xf::aabb<T> make_query(xt::rng& r, regime g, const std::vector<xf::aabb<T>>& box
     if (u < 0.25L) {  // a half-space or a slab
         xf::aabb<T> q = xf::aabb<T>::infinite();
         const int a = static_cast<int>(pick(r, 3));
-        const T c = g == regime::grid ? std::floor(uni<T>(r, -9, 10)) : uni<T>(r, -range, range);
+        const T c = g == regime::grid ? std::floor(xt::uniform_t<T>(r, -9, 10)) : xt::uniform_t<T>(r, -range, range);
         if (r.uniform() < 0.5L) q.lo[a] = c;
         if (r.uniform() < 0.5L) q.hi[a] = c;  // both: the plane coordinate a == c
         if (q.lo[a] == -inf_v<T> && q.hi[a] == inf_v<T>) q.hi[a] = c;
@@ -172,14 +161,14 @@ xf::aabb<T> make_query(xt::rng& r, regime g, const std::vector<xf::aabb<T>>& box
     if (g == regime::grid) {  // integer faces: touching decides most answers
         V lo, hi;
         for (int i = 0; i < 3; ++i) {
-            const T a = std::floor(uni<T>(r, -9, 10));
-            const T b = std::floor(uni<T>(r, -9, 10));
+            const T a = std::floor(xt::uniform_t<T>(r, -9, 10));
+            const T b = std::floor(xt::uniform_t<T>(r, -9, 10));
             lo[i] = std::min(a, b);
             hi[i] = std::max(a, b);
         }
         return xf::aabb<T>::from_lo_hi(lo, hi);
     }
-    const V c = uvec3<T>(r, -range, range);
+    const V c = xt::uniform_vec3<T>(r, -range, range);
     if (u < 0.35L) return xf::aabb<T>::from_point(c);
     // Half sizes log-uniform from 1e-3 to range / 3; one query in ten flat in one axis.
     V h;
@@ -537,7 +526,7 @@ TYPED_TEST(BoxTree, MillionBoxesBuildAndQuery) {
         EXPECT_EQ(tree.count_overlaps(B::infinite()), m);
         for (int k = 0; k < 20; ++k) {
             const T h = static_cast<T>(std::exp(r.uniform(0, 40)));
-            const B q = B::from_center_half_size(uvec3<T>(r, -1000, 1000), xf::vec3<T>(h));
+            const B q = B::from_center_half_size(xt::uniform_vec3<T>(r, -1000, 1000), xf::vec3<T>(h));
             EXPECT_EQ(tree.count_overlaps(q), brute_force(adv, q).size()) << "set " << set << ", query " << show(q);
         }
     }

@@ -142,17 +142,6 @@ XT_TYPED_SUITE(HierarchyScalar);  // float and double: TRS- and mat4-only edges
 
 // ---- generators ---------------------------------------------------------------------------------
 
-template <class T>
-T draw(xt::rng& r, ld lo, ld hi) {
-    return static_cast<T>(r.uniform(lo, hi));
-}
-template <class T>
-xf::vec3<T> draw_vec(xt::rng& r, ld lo, ld hi) {
-    const T x = draw<T>(r, lo, hi);  // one draw per statement: a fixed order
-    const T y = draw<T>(r, lo, hi);
-    const T z = draw<T>(r, lo, hi);
-    return {x, y, z};
-}
 std::size_t pick(xt::rng& r, std::size_t n) {
     const std::size_t k = static_cast<std::size_t>(r.uniform(0, static_cast<ld>(n)));
     return k < n ? k : n - 1;
@@ -194,7 +183,7 @@ template <class T>
 struct maker<xf::trs<T>> {
     static xf::trs<T> make(xt::rng& r, const local_opts& o) {
         xf::trs<T> a;
-        a.translation = draw_vec<T>(r, -o.translation, o.translation);
+        a.translation = xt::uniform_vec3<T>(r, -o.translation, o.translation);
         a.rotation = positive_w(xt::random_unit_quat<T>(r));
         if (o.similarity) {
             a.scale = xf::vec3<T>(log_uniform<T>(r, o.scale_lo, o.scale_hi));
@@ -212,7 +201,7 @@ struct maker<xf::rigid<T>> {
     static xf::rigid<T> make(xt::rng& r, const local_opts& o) {
         xf::rigid<T> a;
         a.rotation = positive_w(xt::random_unit_quat<T>(r));
-        a.translation = draw_vec<T>(r, -o.translation, o.translation);
+        a.translation = xt::uniform_vec3<T>(r, -o.translation, o.translation);
         return a;
     }
 };
@@ -222,12 +211,12 @@ struct maker<xf::mat4<T>> {
         const xf::trs<T> a = maker<xf::trs<T>>::make(r, o);
         if (o.similarity) return xf::to_mat4(a);
         xf::shear_factors<T> h;
-        h.xy = draw<T>(r, -o.shear, o.shear);
-        h.xz = draw<T>(r, -o.shear, o.shear);
-        h.yx = draw<T>(r, -o.shear, o.shear);
-        h.yz = draw<T>(r, -o.shear, o.shear);
-        h.zx = draw<T>(r, -o.shear, o.shear);
-        h.zy = draw<T>(r, -o.shear, o.shear);
+        h.xy = xt::uniform_t<T>(r, -o.shear, o.shear);
+        h.xz = xt::uniform_t<T>(r, -o.shear, o.shear);
+        h.yx = xt::uniform_t<T>(r, -o.shear, o.shear);
+        h.yz = xt::uniform_t<T>(r, -o.shear, o.shear);
+        h.zx = xt::uniform_t<T>(r, -o.shear, o.shear);
+        h.zy = xt::uniform_t<T>(r, -o.shear, o.shear);
         return xf::to_mat4(a) * xf::shearing(h);
     }
 };
@@ -239,8 +228,8 @@ L make_local(xt::rng& r, const local_opts& o) {
 /// A random box: center in [-1, 1]^3, half sizes in [0, 0.6], one axis flat now and then.
 template <class T>
 xf::aabb<T> random_box(xt::rng& r) {
-    const xf::vec3<T> c = draw_vec<T>(r, -1, 1);
-    xf::vec3<T> e = draw_vec<T>(r, 0, 0.6L);
+    const xf::vec3<T> c = xt::uniform_vec3<T>(r, -1, 1);
+    xf::vec3<T> e = xt::uniform_vec3<T>(r, 0, 0.6L);
     if (r.uniform() < 0.15L) e[static_cast<int>(pick(r, 3))] = T(0);
     return xf::aabb<T>::from_lo_hi(c - e, c + e);
 }
@@ -1159,7 +1148,7 @@ std::vector<xf::vec3<T>> box_points(xt::rng& r, const xf::aabb<T>& b, int interi
     for (int k = 0; k < interior; ++k) {
         xf::vec3<T> p;
         for (int a = 0; a < 3; ++a)
-            p[a] = std::min(b.hi[a], std::max(b.lo[a], draw<T>(r, static_cast<ld>(b.lo[a]), static_cast<ld>(b.hi[a]))));
+            p[a] = std::min(b.hi[a], std::max(b.lo[a], xt::uniform_t<T>(r, static_cast<ld>(b.lo[a]), static_cast<ld>(b.hi[a]))));
         pts.push_back(p);
     }
     return pts;
@@ -1375,7 +1364,7 @@ TYPED_TEST(HierarchyTransform, PointsVectorsAndNormals) {
                 w_inv = xt::max_nan(w_inv, std::fabs(prod.c[c][k] - (c == k ? 1 : 0)) /
                                                (cond * (c < 3 ? 1 : 1 + inv_norm * t_norm) * xt::eps<T>()));
         for (int s = 0; s < 3; ++s) {
-            const V p = draw_vec<T>(r, -3, 3), v = draw_vec<T>(r, -1, 1), nn = draw_vec<T>(r, -1, 1);
+            const V p = xt::uniform_vec3<T>(r, -3, 3), v = xt::uniform_vec3<T>(r, -1, 1), nn = xt::uniform_vec3<T>(r, -1, 1);
             const lvec3 lp = xt::to_ld(p), lv = xt::to_ld(v), ln = xt::to_ld(nn);
             // local -> world: the world matrix applied in long double.
             const V wp = *t.h.local_to_world_point(y, p), wv = *t.h.local_to_world_vector(y, v);

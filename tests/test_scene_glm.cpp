@@ -50,30 +50,19 @@ template <class T>
 using gmat4 = glm::mat<4, 4, T, glm::defaultp>;
 
 template <class T>
-T uni(xt::rng& r, ld lo, ld hi) {
-    return static_cast<T>(r.uniform(lo, hi));
-}
-template <class T>
-xf::vec3<T> uvec3(xt::rng& r, ld lo, ld hi) {
-    const T x = uni<T>(r, lo, hi);  // one draw per statement: a fixed order
-    const T y = uni<T>(r, lo, hi);
-    const T z = uni<T>(r, lo, hi);
-    return {x, y, z};
-}
-template <class T>
 xf::quat<T> uquat(xt::rng& r) {
     return xf::normalize(xt::from_ld<T>(r.unit_quat()));
 }
 
 template <class T>
 void make_local(xt::rng& r, xf::trs<T>& out) {
-    out.translation = uvec3<T>(r, -1, 1);
+    out.translation = xt::uniform_vec3<T>(r, -1, 1);
     out.rotation = uquat<T>(r);
-    out.scale = uvec3<T>(r, 0.5L, 2);
+    out.scale = xt::uniform_vec3<T>(r, 0.5L, 2);
 }
 template <class T>
 void make_local(xt::rng& r, xf::rigid<T>& out) {
-    out.translation = uvec3<T>(r, -1, 1);
+    out.translation = xt::uniform_vec3<T>(r, -1, 1);
     out.rotation = uquat<T>(r);
 }
 template <class T>
@@ -187,8 +176,8 @@ TYPED_TEST(SceneGlm, HierarchyWorldBoundsEqualTheGlmCornerBox) {
         ASSERT_TRUE(added.ok());
         handles.push_back(added.value);
         g.push_back(i == 0 ? glm_local(a) : g[p] * glm_local(a));
-        const xf::vec3<T> c = uvec3<T>(r, -0.5L, 0.5L);
-        const xf::vec3<T> hs = uvec3<T>(r, 0.01L, 0.5L);
+        const xf::vec3<T> c = xt::uniform_vec3<T>(r, -0.5L, 0.5L);
+        const xf::vec3<T> hs = xt::uniform_vec3<T>(r, 0.01L, 0.5L);
         boxes.push_back(xf::aabb<T>::from_center_half_size(c, hs));
         ASSERT_EQ(h.set_local_bounds(added.value, boxes.back()), xf::hierarchy_status::ok);
     }

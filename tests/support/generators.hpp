@@ -68,6 +68,21 @@ private:
     std::normal_distribution<double> n01_{0.0, 1.0};
 };
 
+/// A T drawn uniformly from [lo, hi) (rounded from long double).
+template <class T>
+T uniform_t(rng& r, ld lo, ld hi) {
+    return static_cast<T>(r.uniform(lo, hi));
+}
+/// A vec3<T> with coordinates drawn uniformly from [lo, hi), x first (one draw per statement:
+/// a fixed order on every compiler).
+template <class T>
+xform::vec3<T> uniform_vec3(rng& r, ld lo, ld hi) {
+    const T x = uniform_t<T>(r, lo, hi);
+    const T y = uniform_t<T>(r, lo, hi);
+    const T z = uniform_t<T>(r, lo, hi);
+    return {x, y, z};
+}
+
 /// Rounds a long double vector to T and back: the exact input that T code sees.
 template <class T>
 lvec3 rounded(lvec3 v) {
