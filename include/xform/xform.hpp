@@ -60,6 +60,7 @@
 #include "matrix_stack.hpp"
 #include "box_tree.hpp"
 #include "scene_graph.hpp"
+#include "batch.hpp"
 #include "io.hpp"
 
 #endif // XFORM_XFORM_HPP

@@ -1,0 +1,307 @@
+// xform: batch kernels. The scalar point, vector, rotation and product functions applied to
+// arrays (array of structures, and structure of arrays for points), in loops written so that
+// the compiler can vectorize them: no intrinsics here, the same scalar arithmetic in the same
+// order, with the matrix hoisted into locals and every iteration independent of the others.
+//
+// Contract, for every function below (tested in tests/test_batch.cpp):
+//  - Each output element equals the scalar function's result for that element:
+//      transform_points      out[i] = transform_point(m, in[i])      (affine.hpp)
+//      transform_vectors     out[i] = transform_vector(m, in[i])     (affine.hpp)
+//      transform_vec4s       out[i] = m * in[i]                      (mat.hpp)
+//      transform_points_soa  (out_x, out_y, out_z)[i] = transform_point(m, (x, y, z)[i])
+//      rotate_vectors        out[i] = to_mat3(q) * in[i]             (one to_mat3, rotation.hpp)
+//      to_mat3s              out[i] = to_mat3(in[i])                 (rotation.hpp)
+//      to_quats              out[i] = to_quat(in[i])                 (rotation.hpp)
+//      multiply              out[i] = a[i] * b[i], or a * b[i]       (mat.hpp)
+//    bit for bit where the compiler cannot fuse multiply-adds, and within FMA contraction
+//    (a few eps of the sum of the absolute products) where it can: the two call sites may be
+//    contracted differently. So the accuracy, and the result on NaN, infinity and degenerate
+//    input (element by element: a NaN in in[i] reaches out[i] only), are the scalar function's.
+//  - n == 0 does nothing; the pointers are then not read and may be null.
+//  - In place: `out` may equal an input array exactly (out == in; for multiply out == a or
+//    out == b; for transform_points_soa each output stream may equal its own input stream),
+//    because iteration i reads all of element i before it writes out[i]. Partial overlap (out
+//    shifted from in by less than n elements) is not allowed: the result is then unspecified
+//    (each element of out is still written once). to_mat3s and to_quats change the element type,
+//    so their out must not overlap in at all.
+//  - The matrix or quaternion argument (m, q, the single a) is read once, before the loop, into
+//    locals: out must not overlap it either (out may alias nothing but its own input exactly).
+//  - No allocation, no exceptions, no preconditions checked: every function is noexcept.
+//
+// C++20: each function has a std::span overload (declared where the library has std::span,
+// `__cpp_lib_span`) that returns false and writes nothing when an output span is shorter than
+// the input (or two input spans differ in length), and true after transforming every element.
+// An output span longer than the input keeps its tail. The input spans convert from any
+// contiguous range of the element type (std::vector, std::array, a span of non-const elements);
+// where no matrix argument gives T (to_mat3s, to_quats, multiply of two arrays) the output must
+// be a std::span of the non-const element type.
+#ifndef XFORM_BATCH_HPP
+#define XFORM_BATCH_HPP
+
+#include <cstddef>
+
+#if defined(__has_include)
+#if __has_include(<version>)
+#include <version>
+#endif
+#endif
+#if defined(__cpp_lib_span)
+#include <span>
+#endif
+
+#include "affine.hpp"
+#include "mat.hpp"
+#include "quat.hpp"
+#include "rotation.hpp"
+#include "vec.hpp"
+
+XFORM_NAMESPACE_BEGIN
+
+// ---- points and vectors through a 4x4 matrix ----------------------------------------------------
+
+/// out[i] = transform_point(m, in[i]) for i < n: (m * (p, 1)).xyz, the last row of m not read.
+/// Accuracy: transform_point's (within 3 eps of sum abs(m_ik p_k) + abs(t_i)). In place
+/// (out == in) allowed; see the contract at the top.
+template <class T>
+XFORM_HD constexpr void transform_points(const mat4<T>& m, const vec3<T>* in, vec3<T>* out, std::size_t n) noexcept {
+    const T m00 = m[0].x, m01 = m[0].y, m02 = m[0].z;  // column 0
+    const T m10 = m[1].x, m11 = m[1].y, m12 = m[1].z;  // column 1
+    const T m20 = m[2].x, m21 = m[2].y, m22 = m[2].z;  // column 2
+    const T m30 = m[3].x, m31 = m[3].y, m32 = m[3].z;  // column 3 (translation)
+    for (std::size_t i = 0; i < n; ++i) {
+        const T px = in[i].x, py = in[i].y, pz = in[i].z;
+        // transform_point's order: ((m0 px + m1 py) + m2 pz) + m3
+        out[i] = vec3<T>(m00 * px + m10 * py + m20 * pz + m30, m01 * px + m11 * py + m21 * pz + m31,
+                         m02 * px + m12 * py + m22 * pz + m32);
+    }
+}
+
+/// out[i] = transform_vector(m, in[i]) for i < n: (m * (v, 0)).xyz, translation not applied.
+/// Accuracy: transform_vector's. In place (out == in) allowed.
+template <class T>
+XFORM_HD constexpr void transform_vectors(const mat4<T>& m, const vec3<T>* in, vec3<T>* out, std::size_t n) noexcept {
+    const T m00 = m[0].x, m01 = m[0].y, m02 = m[0].z;
+    const T m10 = m[1].x, m11 = m[1].y, m12 = m[1].z;
+    const T m20 = m[2].x, m21 = m[2].y, m22 = m[2].z;
+    for (std::size_t i = 0; i < n; ++i) {
+        const T vx = in[i].x, vy = in[i].y, vz = in[i].z;
+        out[i] = vec3<T>(m00 * vx + m10 * vy + m20 * vz, m01 * vx + m11 * vy + m21 * vz, m02 * vx + m12 * vy + m22 * vz);
+    }
+}
+
+/// out[i] = m * in[i] for i < n (homogeneous 4-vectors, all four rows). Accuracy: mat4 * vec4's
+/// (within 2 eps of sum abs(m_rc v_c)). In place (out == in) allowed.
+template <class T>
+XFORM_HD constexpr void transform_vec4s(const mat4<T>& m, const vec4<T>* in, vec4<T>* out, std::size_t n) noexcept {
+    const T m00 = m[0].x, m01 = m[0].y, m02 = m[0].z, m03 = m[0].w;
+    const T m10 = m[1].x, m11 = m[1].y, m12 = m[1].z, m13 = m[1].w;
+    const T m20 = m[2].x, m21 = m[2].y, m22 = m[2].z, m23 = m[2].w;
+    const T m30 = m[3].x, m31 = m[3].y, m32 = m[3].z, m33 = m[3].w;
+    for (std::size_t i = 0; i < n; ++i) {
+        const T vx = in[i].x, vy = in[i].y, vz = in[i].z, vw = in[i].w;
+        // operator*(mat4, vec4)'s order: ((m0 x + m1 y) + m2 z) + m3 w
+        out[i] = vec4<T>(m00 * vx + m10 * vy + m20 * vz + m30 * vw, m01 * vx + m11 * vy + m21 * vz + m31 * vw,
+                         m02 * vx + m12 * vy + m22 * vz + m32 * vw, m03 * vx + m13 * vy + m23 * vz + m33 * vw);
+    }
+}
+
+namespace detail {
+/// Elements per block of transform_points_soa: its inputs are copied to local arrays, the
+/// block computed there and copied out, so the compiler sees no aliasing between the six
+/// streams (in place must work, so they cannot be `__restrict`) and vectorizes the arithmetic
+/// without runtime alias checks (which GCC's -O2 cost model refuses).
+inline constexpr std::size_t batch_soa_block = 16;
+} // namespace detail
+
+/// transform_points on three coordinate streams (structure of arrays): for i < n,
+/// (out_x[i], out_y[i], out_z[i]) = transform_point(m, (x[i], y[i], z[i])). Each output stream
+/// may equal its own input stream (out_x == x, ...); no other overlap. Accuracy:
+/// transform_point's. Works in blocks of detail::batch_soa_block elements (each block read
+/// whole before it is written), then the remainder one by one.
+template <class T>
+XFORM_HD inline void transform_points_soa(const mat4<T>& m, const T* x, const T* y, const T* z, T* out_x, T* out_y, T* out_z,
+                                          std::size_t n) noexcept {
+    constexpr std::size_t B = detail::batch_soa_block;
+    const T m00 = m[0].x, m01 = m[0].y, m02 = m[0].z;
+    const T m10 = m[1].x, m11 = m[1].y, m12 = m[1].z;
+    const T m20 = m[2].x, m21 = m[2].y, m22 = m[2].z;
+    const T m30 = m[3].x, m31 = m[3].y, m32 = m[3].z;
+    std::size_t i = 0;
+    for (; i + B <= n; i += B) {
+        T px[B], py[B], pz[B], rx[B], ry[B], rz[B];
+        for (std::size_t j = 0; j < B; ++j) {
+            px[j] = x[i + j];
+            py[j] = y[i + j];
+            pz[j] = z[i + j];
+        }
+        for (std::size_t j = 0; j < B; ++j) {
+            // transform_point's order: ((m0 px + m1 py) + m2 pz) + m3
+            rx[j] = m00 * px[j] + m10 * py[j] + m20 * pz[j] + m30;
+            ry[j] = m01 * px[j] + m11 * py[j] + m21 * pz[j] + m31;
+            rz[j] = m02 * px[j] + m12 * py[j] + m22 * pz[j] + m32;
+        }
+        for (std::size_t j = 0; j < B; ++j) out_x[i + j] = rx[j];
+        for (std::size_t j = 0; j < B; ++j) out_y[i + j] = ry[j];
+        for (std::size_t j = 0; j < B; ++j) out_z[i + j] = rz[j];
+    }
+    for (; i < n; ++i) {
+        const T px = x[i], py = y[i], pz = z[i];
+        const T rx = m00 * px + m10 * py + m20 * pz + m30;
+        const T ry = m01 * px + m11 * py + m21 * pz + m31;
+        const T rz = m02 * px + m12 * py + m22 * pz + m32;
+        out_x[i] = rx;
+        out_y[i] = ry;
+        out_z[i] = rz;
+    }
+}
+
+// ---- rotations ------------------------------------------------------------------------------
+
+/// out[i] = to_mat3(q) * in[i] for i < n: one quaternion-to-matrix conversion before the loop,
+/// then a 3x3 product per vector (cheaper than the sandwich q v q* per vector). q need not be
+/// unit (to_mat3 divides by |q|^2); the zero quaternion rotates by the identity, NaN gives NaN
+/// everywhere. Accuracy: to_mat3's 4 eps per entry plus the product's 1.5 eps, so within
+/// 5.5 eps of sum abs(v_k) of the exact rotation. In place (out == in) allowed.
+template <class T>
+XFORM_HD inline void rotate_vectors(const quat<T>& q, const vec3<T>* in, vec3<T>* out, std::size_t n) noexcept {
+    if (n == 0) return;
+    const mat3<T> r = to_mat3(q);
+    const T r00 = r[0].x, r01 = r[0].y, r02 = r[0].z;
+    const T r10 = r[1].x, r11 = r[1].y, r12 = r[1].z;
+    const T r20 = r[2].x, r21 = r[2].y, r22 = r[2].z;
+    for (std::size_t i = 0; i < n; ++i) {
+        const T vx = in[i].x, vy = in[i].y, vz = in[i].z;
+        // operator*(mat3, vec3)'s order: (r0 x + r1 y) + r2 z
+        out[i] = vec3<T>(r00 * vx + r10 * vy + r20 * vz, r01 * vx + r11 * vy + r21 * vz, r02 * vx + r12 * vy + r22 * vz);
+    }
+}
+
+/// out[i] = to_mat3(in[i]) for i < n (exact in scale, zero gives the identity, NaN gives NaN,
+/// element by element). out must not overlap in.
+template <class T>
+XFORM_HD inline void to_mat3s(const quat<T>* in, mat3<T>* out, std::size_t n) noexcept {
+    for (std::size_t i = 0; i < n; ++i) out[i] = to_mat3(in[i]);
+}
+
+/// out[i] = to_quat(in[i]) for i < n (Shepperd, w >= 0; assumes rotations). out must not
+/// overlap in.
+template <class T>
+XFORM_HD inline void to_quats(const mat3<T>* in, quat<T>* out, std::size_t n) noexcept {
+    for (std::size_t i = 0; i < n; ++i) out[i] = to_quat(in[i]);
+}
+
+// ---- matrix products -------------------------------------------------------------------------
+
+/// out[i] = a[i] * b[i] for i < n (b[i] applies first). out may equal a or b exactly (in
+/// place). Accuracy: mat4 * mat4's (within 2 eps of sum abs(a_rk b_kc)).
+template <class T>
+XFORM_HD constexpr void multiply(const mat4<T>* a, const mat4<T>* b, mat4<T>* out, std::size_t n) noexcept {
+    for (std::size_t i = 0; i < n; ++i) {
+        const mat4<T> ai = a[i], bi = b[i];  // element i read whole before out[i] is written
+        out[i] = ai * bi;
+    }
+}
+
+/// out[i] = a * b[i] for i < n (a fixed left factor, as a parent world times child locals).
+/// a is read once before the loop; out may equal b exactly (in place) and must not overlap a.
+template <class T>
+XFORM_HD constexpr void multiply(const mat4<T>& a, const mat4<T>* b, mat4<T>* out, std::size_t n) noexcept {
+    const mat4<T> al = a;
+    for (std::size_t i = 0; i < n; ++i) {
+        const mat4<T> bi = b[i];
+        out[i] = al * bi;
+    }
+}
+
+// ---- std::span overloads (C++20) --------------------------------------------------------------
+#if defined(__cpp_lib_span)
+
+/// transform_points over spans; false (nothing written) when out.size() < in.size().
+template <class T>
+[[nodiscard]] XFORM_HD constexpr bool transform_points(const mat4<T>& m, std::span<const vec3<type_identity_t<T>>> in,
+                                                       std::span<vec3<type_identity_t<T>>> out) noexcept {
+    if (out.size() < in.size()) return false;
+    transform_points(m, in.data(), out.data(), in.size());
+    return true;
+}
+
+/// transform_vectors over spans; false (nothing written) when out.size() < in.size().
+template <class T>
+[[nodiscard]] XFORM_HD constexpr bool transform_vectors(const mat4<T>& m, std::span<const vec3<type_identity_t<T>>> in,
+                                                        std::span<vec3<type_identity_t<T>>> out) noexcept {
+    if (out.size() < in.size()) return false;
+    transform_vectors(m, in.data(), out.data(), in.size());
+    return true;
+}
+
+/// transform_vec4s over spans; false (nothing written) when out.size() < in.size().
+template <class T>
+[[nodiscard]] XFORM_HD constexpr bool transform_vec4s(const mat4<T>& m, std::span<const vec4<type_identity_t<T>>> in,
+                                                      std::span<vec4<type_identity_t<T>>> out) noexcept {
+    if (out.size() < in.size()) return false;
+    transform_vec4s(m, in.data(), out.data(), in.size());
+    return true;
+}
+
+/// transform_points_soa over spans; false (nothing written) unless x, y and z have one length
+/// and each output stream is at least that long.
+template <class T>
+[[nodiscard]] XFORM_HD inline bool transform_points_soa(const mat4<T>& m, std::span<const type_identity_t<T>> x,
+                                                        std::span<const type_identity_t<T>> y, std::span<const type_identity_t<T>> z,
+                                                        std::span<type_identity_t<T>> out_x, std::span<type_identity_t<T>> out_y,
+                                                        std::span<type_identity_t<T>> out_z) noexcept {
+    const std::size_t n = x.size();
+    if (y.size() != n || z.size() != n || out_x.size() < n || out_y.size() < n || out_z.size() < n) return false;
+    transform_points_soa(m, x.data(), y.data(), z.data(), out_x.data(), out_y.data(), out_z.data(), n);
+    return true;
+}
+
+/// rotate_vectors over spans; false (nothing written) when out.size() < in.size().
+template <class T>
+[[nodiscard]] XFORM_HD inline bool rotate_vectors(const quat<T>& q, std::span<const vec3<type_identity_t<T>>> in,
+                                                  std::span<vec3<type_identity_t<T>>> out) noexcept {
+    if (out.size() < in.size()) return false;
+    rotate_vectors(q, in.data(), out.data(), in.size());
+    return true;
+}
+
+/// to_mat3s over spans (T from out); false (nothing written) when out.size() < in.size().
+template <class T>
+[[nodiscard]] XFORM_HD inline bool to_mat3s(std::span<const quat<type_identity_t<T>>> in, std::span<mat3<T>> out) noexcept {
+    if (out.size() < in.size()) return false;
+    to_mat3s(in.data(), out.data(), in.size());
+    return true;
+}
+
+/// to_quats over spans (T from out); false (nothing written) when out.size() < in.size().
+template <class T>
+[[nodiscard]] XFORM_HD inline bool to_quats(std::span<const mat3<type_identity_t<T>>> in, std::span<quat<T>> out) noexcept {
+    if (out.size() < in.size()) return false;
+    to_quats(in.data(), out.data(), in.size());
+    return true;
+}
+
+/// multiply(a[i], b[i]) over spans (T from out); false (nothing written) unless a and b have one
+/// length and out is at least that long.
+template <class T>
+[[nodiscard]] XFORM_HD constexpr bool multiply(std::span<const mat4<type_identity_t<T>>> a,
+                                               std::span<const mat4<type_identity_t<T>>> b, std::span<mat4<T>> out) noexcept {
+    if (b.size() != a.size() || out.size() < a.size()) return false;
+    multiply(a.data(), b.data(), out.data(), a.size());
+    return true;
+}
+
+/// multiply(a, b[i]) over spans; false (nothing written) when out.size() < b.size().
+template <class T>
+[[nodiscard]] XFORM_HD constexpr bool multiply(const mat4<T>& a, std::span<const mat4<type_identity_t<T>>> b,
+                                               std::span<mat4<type_identity_t<T>>> out) noexcept {
+    if (out.size() < b.size()) return false;
+    multiply(a, b.data(), out.data(), b.size());
+    return true;
+}
+
+#endif // __cpp_lib_span
+
+XFORM_NAMESPACE_END
+
+#endif // XFORM_BATCH_HPP
