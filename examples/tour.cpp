@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <random>
+#include <vector>
 
 #include <xform/xform.hpp>
 
@@ -171,6 +172,15 @@ int main() {
     tree.query(aabbf::from_center_half_size(vec3f(1, 0, 0), vec3f(0.1f)), [&](std::uint32_t i) { hit = i; });
     check(hit != no_index && inst.path_length(hit) == 3 && transform_point(inst.world(hit), vec3f(0)) == vec3f(1, 0, 0),
           "the box tree finds the right wheel by its path");
+
+    // ---- batch kernels ----
+    const mat4f move = translation(vec3f(1, 2, 3)) * rotation_z(0.5f);
+    std::vector<vec3f> pts = {vec3f(1, 0, 0), vec3f(0, 1, 0), vec3f(0, 0, 1)};
+    std::vector<vec3f> moved(pts.size());
+    transform_points(move, pts.data(), moved.data(), pts.size());  // out[i] = transform_point(m, in[i])
+    check(approx_equal(moved[1], transform_point(move, pts[1])), "transform_points is transform_point per element");
+    rotate_vectors(quat_from_axis_angle(vec3f(0, 0, 1), 0.5f), pts.data(), pts.data(), pts.size());  // in place
+    check(approx_equal(pts[0], vec3f(std::cos(0.5f), std::sin(0.5f), 0)), "rotate_vectors, in place");
 
     std::printf("%s\n", failures ? "tour: FAILED" : "tour: all claims hold");
     return failures ? EXIT_FAILURE : EXIT_SUCCESS;
