@@ -16,7 +16,7 @@ endif()
 option(XFORM_BUILD_TESTS "Build the xform conformance test suite (needs GoogleTest and GLM)" ${XFORM_IS_TOP_LEVEL})
 option(XFORM_BUILD_BENCHMARKS "Build the xform benchmarks (needs Google Benchmark and GLM)" ${XFORM_IS_TOP_LEVEL})
 option(XFORM_BUILD_EXAMPLES "Build the xform examples" ${XFORM_IS_TOP_LEVEL})
-option(XFORM_INSTALL "Generate the install target and the find_package(xform CONFIG) package" ${XFORM_IS_TOP_LEVEL})
+option(XFORM_INSTALL "Generate the install target, the find_package(xform CONFIG) package and xform.pc" ${XFORM_IS_TOP_LEVEL})
 option(XFORM_TEST_PACKAGING
     "With XFORM_BUILD_TESTS: add the ctest cases (label packaging) that install xform and build consumer projects"
     ${XFORM_IS_TOP_LEVEL})

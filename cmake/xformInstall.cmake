@@ -1,6 +1,7 @@
-# Install rules: the headers, the exported target xform::xform, and a relocatable
+# Install rules: the headers, the exported target xform::xform, a relocatable
 # find_package(xform CONFIG) package with an architecture-independent version file (xform is
-# header-only, so a 32-bit consumer may use a package installed from a 64-bit build).
+# header-only, so a 32-bit consumer may use a package installed from a 64-bit build), and a
+# relocatable pkg-config file xform.pc (below).
 #
 #   cmake -S . -B build && cmake --install build --prefix /opt/xform
 #   find_package(xform 0.1 CONFIG REQUIRED)  # with CMAKE_PREFIX_PATH=/opt/xform
@@ -32,3 +33,28 @@ install(FILES
     "${PROJECT_BINARY_DIR}/xformConfig.cmake"
     "${PROJECT_BINARY_DIR}/xformConfigVersion.cmake"
     DESTINATION "${XFORM_INSTALL_CMAKEDIR}")
+
+# pkg-config file xform.pc, for builds that do not use CMake:
+#   PKG_CONFIG_PATH=/opt/xform/share/pkgconfig c++ -std=c++17 $(pkg-config --cflags xform) app.cpp
+# xform is header-only and architecture-independent, so it goes under the datadir (share/), not
+# the libdir. Its prefix is ${pcfiledir}-relative, so a moved install still works.
+set(XFORM_INSTALL_PKGCONFIGDIR "${CMAKE_INSTALL_DATADIR}/pkgconfig"
+    CACHE STRING "Where xform.pc is installed, relative to the prefix")
+mark_as_advanced(XFORM_INSTALL_PKGCONFIGDIR)
+
+if(IS_ABSOLUTE "${XFORM_INSTALL_PKGCONFIGDIR}")
+    set(XFORM_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
+else()
+    # The path from the .pc file's directory back up to the prefix: "../.." for share/pkgconfig.
+    file(RELATIVE_PATH xform_pc_up "/xform_prefix/${XFORM_INSTALL_PKGCONFIGDIR}" "/xform_prefix")
+    string(REGEX REPLACE "/+$" "" xform_pc_up "${xform_pc_up}")
+    set(XFORM_PC_PREFIX "\${pcfiledir}/${xform_pc_up}")
+    unset(xform_pc_up)
+endif()
+if(IS_ABSOLUTE "${CMAKE_INSTALL_INCLUDEDIR}")
+    set(XFORM_PC_INCLUDEDIR "${CMAKE_INSTALL_INCLUDEDIR}")
+else()
+    set(XFORM_PC_INCLUDEDIR "\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}")
+endif()
+configure_file("${CMAKE_CURRENT_LIST_DIR}/xform.pc.in" "${PROJECT_BINARY_DIR}/xform.pc" @ONLY)
+install(FILES "${PROJECT_BINARY_DIR}/xform.pc" DESTINATION "${XFORM_INSTALL_PKGCONFIGDIR}")

@@ -15,6 +15,7 @@ default_packages=(
     clang-16 libclang-rt-16-dev      # second compiler, sanitizers
     libc++-16-dev libc++abi-16-dev   # libc++ builds
     python3                          # benchmark table
+    pkgconf                          # pkg-config, for the packaging.pkgconfig case
 )
 if [[ -n "${XFORM_DEPS:-}" ]]; then
     read -r -a packages <<<"${XFORM_DEPS}"

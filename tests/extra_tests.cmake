@@ -7,6 +7,9 @@
 #   packaging.install         cmake --install, then find_package(xform CONFIG) from a consumer
 #   packaging.subdir          a consumer through add_subdirectory
 #   packaging.subdir_conformance  the conformance suite through add_subdirectory + XFORM_BUILD_TESTS
+#   packaging.fetchcontent    a consumer through FetchContent_Declare(SOURCE_DIR) + MakeAvailable
+#   packaging.pkgconfig       cmake --install, then the installed xform.pc: the compiler with
+#                             `pkg-config --cflags xform`, and pkg_check_modules(IMPORTED_TARGET)
 #
 # The standalone objects are EXCLUDE_FROM_ALL: their ctest cases build them (so a broken header
 # shows up as a failed case with the compiler's message, not as a broken build for everyone).
@@ -87,7 +90,7 @@ if(XFORM_GNU_LIKE)
     set_tests_properties(policy.fast_math_warning PROPERTIES LABELS policy)
 endif()
 
-# ---- packaging: install + find_package, and add_subdirectory -----------------------------------
+# ---- packaging: install + find_package, add_subdirectory, FetchContent, pkg-config ------------
 if(XFORM_TEST_PACKAGING)
     if(CMAKE_BUILD_TYPE)
         string(TOUPPER "${CMAKE_BUILD_TYPE}" xform_cfg_upper)
@@ -96,7 +99,7 @@ if(XFORM_TEST_PACKAGING)
     set(xform_settings "${XFORM_EXTRA_BINARY_DIR}/packaging/settings.cmake")
     configure_file("${CMAKE_CURRENT_SOURCE_DIR}/packaging/settings.cmake.in" "${xform_settings}" @ONLY)
 
-    foreach(case install subdir subdir_conformance)
+    foreach(case install subdir subdir_conformance fetchcontent pkgconfig)
         add_test(NAME packaging.${case}
             COMMAND "${CMAKE_COMMAND}" "-DSETTINGS=${xform_settings}" -DCONFIG=$<CONFIG>
                     "-DWORK_DIR=${XFORM_EXTRA_BINARY_DIR}/packaging/${case}"

@@ -61,5 +61,15 @@ function(xform_step what)
     set(XFORM_STEP_OUTPUT "${out}" PARENT_SCOPE)
 endfunction()
 
+# xform_install_into(<prefix> <build dir>): a build of xform alone (no tests, benchmarks or
+# examples) with the outer build's toolchain, installed into <prefix>.
+function(xform_install_into prefix build_dir)
+    xform_step("configure xform" COMMAND "${CMAKE_COMMAND}" -S "${XFORM_SOURCE_DIR}" -B "${build_dir}"
+        ${XFORM_NESTED_ARGS} -DXFORM_BUILD_TESTS=OFF -DXFORM_BUILD_BENCHMARKS=OFF -DXFORM_BUILD_EXAMPLES=OFF
+        -DXFORM_INSTALL=ON "-DCMAKE_INSTALL_PREFIX=${prefix}")
+    xform_step("build xform" COMMAND "${CMAKE_COMMAND}" --build "${build_dir}" --config "${CONFIG}")
+    xform_step("install xform" COMMAND "${CMAKE_COMMAND}" --install "${build_dir}" --config "${CONFIG}")
+endfunction()
+
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")

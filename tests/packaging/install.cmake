@@ -7,11 +7,7 @@ include("${CMAKE_CURRENT_LIST_DIR}/common.cmake")
 set(prefix "${WORK_DIR}/prefix")
 
 # 1. A build of xform alone (no tests, benchmarks or examples), installed into the prefix.
-xform_step("configure xform" COMMAND "${CMAKE_COMMAND}" -S "${XFORM_SOURCE_DIR}" -B "${WORK_DIR}/xform-build"
-    ${XFORM_NESTED_ARGS} -DXFORM_BUILD_TESTS=OFF -DXFORM_BUILD_BENCHMARKS=OFF -DXFORM_BUILD_EXAMPLES=OFF
-    -DXFORM_INSTALL=ON "-DCMAKE_INSTALL_PREFIX=${prefix}")
-xform_step("build xform" COMMAND "${CMAKE_COMMAND}" --build "${WORK_DIR}/xform-build" --config "${CONFIG}")
-xform_step("install xform" COMMAND "${CMAKE_COMMAND}" --install "${WORK_DIR}/xform-build" --config "${CONFIG}")
+xform_install_into("${prefix}" "${WORK_DIR}/xform-build")
 
 # 2. What was installed: every public header, and the package files.
 file(GLOB_RECURSE src_headers RELATIVE "${XFORM_SOURCE_DIR}/include/xform"
