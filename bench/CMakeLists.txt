@@ -67,6 +67,11 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/include/xform/scene_graph.hpp)
     list(APPEND _xform_bench_sources bench_scene_graph.cpp)
     set(_xform_bench_has_scene_graph 1)
 endif()
+set(_xform_bench_has_batch 0)
+if(EXISTS ${PROJECT_SOURCE_DIR}/include/xform/batch.hpp)
+    list(APPEND _xform_bench_sources bench_batch.cpp)
+    set(_xform_bench_has_batch 1)
+endif()
 set(_xform_bench_has_spline 0)
 if(_xform_bench_has_interpolate AND EXISTS ${PROJECT_SOURCE_DIR}/include/xform/spline.hpp)
     set(_xform_bench_has_spline 1)
@@ -87,6 +92,7 @@ function(xform_add_benchmark name impl)
                                XFORM_BENCH_HAS_INTERPOLATE=${_xform_bench_has_interpolate}
                                XFORM_BENCH_HAS_HIERARCHY=${_xform_bench_has_hierarchy}
                                XFORM_BENCH_HAS_SCENE_GRAPH=${_xform_bench_has_scene_graph}
+                               XFORM_BENCH_HAS_BATCH=${_xform_bench_has_batch}
                                XFORM_BENCH_HAS_SPLINE=${_xform_bench_has_spline})
 endfunction()
 

@@ -752,6 +752,7 @@ void register_lie();
 void register_interpolate();
 void register_hierarchy();
 void register_scene_graph();
+void register_batch();
 /// Context printed with the results (compiler, flags, CPU, implementation, seed...).
 void add_context();
 

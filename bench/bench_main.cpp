@@ -167,6 +167,9 @@ int main(int argc, char** argv) {
 #if XFORM_BENCH_HAS_SCENE_GRAPH
     bench::register_scene_graph();
 #endif
+#if XFORM_BENCH_HAS_BATCH
+    bench::register_batch();
+#endif
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     benchmark::RunSpecifiedBenchmarks();

@@ -12,7 +12,9 @@ with medians over repetitions of the time per item (ns), the CPU, compiler and f
 binaries, and notes: ops whose output checksums disagree between implementations (relative
 tolerance --tolerance, or the op's own counter chk_tol where larger), and ops whose timed loop
 was interrupted often. When some op reports the counter `recomputed` (the hierarchy and
-scene-graph ops: the fraction of the outputs recomputed per pass) the table has a column for it.
+scene-graph ops: the fraction of the outputs recomputed per pass) the table has a column for it;
+when some op reports bytes_per_second (the large batch ops and their copy floors) it has a GB/s
+column per implementation.
 Ops labelled "xform only" (GLM has no equivalent) have no GLM results; ops named `<op>_d` are
 the double precision variants of `<op>`. With --calls it also disassembles the binaries
 (objdump) and reports how each timed loop was compiled: the widest vector registers it uses and
@@ -82,6 +84,7 @@ class Result:
         self.label = ""
         self.chk_tol = None     # the op's own checksum tolerance (counter chk_tol), if it sets one
         self.recomputed = None  # counter `recomputed` (hierarchy and scene-graph ops)
+        self.gbps = None        # bytes_per_second / 1e9 (the large batch ops and their floors)
 
 
 def load(doc):
@@ -132,6 +135,8 @@ def load(doc):
             r.label = src.get("label", "")
             r.chk_tol = src.get("chk_tol")
             r.recomputed = src.get("recomputed")
+            if src.get("bytes_per_second"):
+                r.gbps = src["bytes_per_second"] / 1e9
         results[key] = r
     return results, doc.get("context", {})
 
@@ -153,10 +158,10 @@ def run_binaries(binaries, extra):
 
 FUNC_RE = re.compile(r"^[0-9a-f]+ <(.*)>:$")
 OP_RE = re.compile(r"bench::ops::(\w+)")
-KERNEL_RE = re.compile(r"bench::(map1|map2|map_fixed|chain|hier_pass|scene_pass)<")
-# The hierarchy and scene-graph passes call into the library (update_worlds, traverse...): for
-# them the library functions reached out of line are followed too.
-PASS_RE = re.compile(r"bench::(hier_pass|scene_pass)<")
+KERNEL_RE = re.compile(r"bench::(map1|map2|map_fixed|chain|hier_pass|scene_pass|batch_pass|batch_copy_pass)<")
+# The hierarchy, scene-graph and batch passes call into the library (update_worlds, traverse,
+# transform_points...): for them the library functions reached out of line are followed too.
+PASS_RE = re.compile(r"bench::(hier_pass|scene_pass|batch_pass|batch_copy_pass)<")
 TARGET_RE = re.compile(r"\s(call|jmp)\s+[0-9a-f]+ <(.*)>$")
 LIBM = ("sqrtf", "sinf", "cosf", "sincosf", "acosf", "asinf", "atan2f", "atanf", "tanf", "expf", "logf", "sqrt",
         "sin", "cos", "sincos", "acos", "asin", "atan2", "hypotf", "hypot",
@@ -362,12 +367,15 @@ def main():
     lines.append("")
     # The hierarchy and scene-graph ops report the fraction of the outputs recomputed per pass.
     with_recomputed = any(r.recomputed is not None for r in results.values())
+    # The large batch ops and their floors report bytes_per_second: GB/s (10^9 bytes) per implementation.
+    with_gbps = any(r.gbps is not None for r in results.values())
+    header = "| op | xform ns | glm ns | glm_simd ns | xform / best GLM |"
     if with_recomputed:
-        lines.append("| op | xform ns | glm ns | glm_simd ns | xform / best GLM | recomputed |")
-        lines.append("|---|---:|---:|---:|---:|---:|")
-    else:
-        lines.append("| op | xform ns | glm ns | glm_simd ns | xform / best GLM |")
-        lines.append("|---|---:|---:|---:|---:|")
+        header += " recomputed |"
+    if with_gbps:
+        header += " xform GB/s | glm GB/s | glm_simd GB/s |"
+    lines.append(header)
+    lines.append("|---|" + "---:|" * (header.count("|") - 2))
     notes = []
     failures = []
     xform_only = []
@@ -386,6 +394,9 @@ def main():
         if with_recomputed:
             rec = [row[i].recomputed for i in IMPLS if row[i] is not None and row[i].recomputed is not None]
             cells.append("%.3g" % rec[0] if rec else "-")
+        if with_gbps:
+            cells += ["%.3g" % row[i].gbps if row[i] is not None and row[i].gbps is not None and not row[i].error
+                      else "-" for i in IMPLS]
         lines.append("| " + " | ".join(cells) + " |")
         # checks
         have = [(i, row[i]) for i in IMPLS if row[i] is not None and row[i].checksum is not None]
@@ -472,9 +483,10 @@ def main():
             lines.append("")
             lines.append("How each timed loop is compiled (objdump of its noinline loop): the widest packed "
                          "float arithmetic (scalar: none), and the calls left out of line:")
-            if any(o.startswith(("hier_", "scene_")) for o in ops):
+            if any(o.startswith(("hier_", "scene_", "batch_")) for o in ops):
                 lines.append("")
-                lines.append("(The hierarchy and scene-graph passes, `bench::hier_pass` and `bench::scene_pass`, call into "
+                lines.append("(The hierarchy, scene-graph and batch passes, `bench::hier_pass`, `bench::scene_pass` and "
+                             "`bench::batch_pass`, call into "
                              "the library: for them the library functions reached out of line, calls and tail calls, "
                              "are followed, the width is the widest among them, and every function reached is listed.)")
             lines.append("")

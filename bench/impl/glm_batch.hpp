@@ -1,0 +1,117 @@
+// xform benchmarks: the batch adapter for GLM (plain and SIMD): the loops a GLM user writes over
+// the same arrays. See impl_batch.hpp for the interface.
+//
+//   transform_points      out[i] = vec3(m * vec4(in[i], 1))
+//   transform_vectors     const mat3 L(m); out[i] = L * in[i]     (the linear part, hoisted)
+//   transform_vec4s       out[i] = m * in[i]
+//   transform_points_soa  vec3 p(x[i], y[i], z[i]); r = vec3(m * vec4(p, 1)); ox[i] = r.x...
+//   rotate_vectors        const mat3 R = mat3_cast(q); out[i] = R * in[i]   (hoisted)
+//   rotate_vectors_qmul   out[i] = q * in[i]
+//   to_mat3s, to_quats    out[i] = mat3_cast(in[i]), quat_cast(in[i])
+//   multiply              out[i] = a[i] * b[i]
+//   multiply_fixed        out[i] = a * b[i]
+#ifndef XFORM_BENCH_IMPL_GLM_BATCH_HPP
+#define XFORM_BENCH_IMPL_GLM_BATCH_HPP
+
+#include <cstddef>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "glm.hpp"
+
+namespace bench::impl {
+
+template <class T>
+struct batch {
+    using value_type = T;
+    using Vec3 = glm::vec<3, T>;
+    using Vec4 = glm::vec<4, T>;
+    using Quat = glm::qua<T>;
+    using Mat3 = glm::mat<3, 3, T>;
+    using Mat4 = glm::mat<4, 4, T>;
+
+    static Vec3 from(const v3& p) noexcept { return Vec3(p.x, p.y, p.z); }
+    static Vec4 from(const v4& p) noexcept { return Vec4(p.x, p.y, p.z, p.w); }
+    /// By named fields, never through GLM's w-first constructor.
+    static Quat from(const q4& p) noexcept {
+        Quat q;
+        q.x = p.x;
+        q.y = p.y;
+        q.z = p.z;
+        q.w = p.w;
+        return q;
+    }
+    static Mat3 from(const m3& p) noexcept {
+        Mat3 m(T(1));
+        for (int c = 0; c < 3; ++c)
+            for (int r = 0; r < 3; ++r) m[c][r] = p.c[c][r];
+        return m;
+    }
+    static Mat4 from(const m4& p) noexcept {
+        Mat4 m(T(1));
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r) m[c][r] = p.c[c][r];
+        return m;
+    }
+
+    static v3 pod(const Vec3& v) noexcept { return {f(v.x), f(v.y), f(v.z)}; }
+    static v4 pod(const Vec4& v) noexcept { return {f(v.x), f(v.y), f(v.z), f(v.w)}; }
+    static q4 pod(const Quat& q) noexcept { return {f(q.x), f(q.y), f(q.z), f(q.w)}; }
+    static m3 pod(const Mat3& m) noexcept {
+        m3 p{};
+        for (int c = 0; c < 3; ++c)
+            for (int r = 0; r < 3; ++r) p.c[c][r] = f(m[c][r]);
+        return p;
+    }
+    static m4 pod(const Mat4& m) noexcept {
+        m4 p{};
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r) p.c[c][r] = f(m[c][r]);
+        return p;
+    }
+
+    // ---- the loops a GLM user writes ----
+    XFORM_BENCH_INLINE static void transform_points(const Mat4& m, const Vec3* in, Vec3* out, std::size_t n) noexcept {
+        for (std::size_t i = 0; i < n; ++i) out[i] = Vec3(m * Vec4(in[i], T(1)));
+    }
+    XFORM_BENCH_INLINE static void transform_vectors(const Mat4& m, const Vec3* in, Vec3* out, std::size_t n) noexcept {
+        const Mat3 l(m);
+        for (std::size_t i = 0; i < n; ++i) out[i] = l * in[i];
+    }
+    XFORM_BENCH_INLINE static void transform_vec4s(const Mat4& m, const Vec4* in, Vec4* out, std::size_t n) noexcept {
+        for (std::size_t i = 0; i < n; ++i) out[i] = m * in[i];
+    }
+    XFORM_BENCH_INLINE static void transform_points_soa(const Mat4& m, const T* x, const T* y, const T* z, T* ox, T* oy,
+                                                        T* oz, std::size_t n) noexcept {
+        for (std::size_t i = 0; i < n; ++i) {
+            const Vec3 r = Vec3(m * Vec4(Vec3(x[i], y[i], z[i]), T(1)));
+            ox[i] = r.x;
+            oy[i] = r.y;
+            oz[i] = r.z;
+        }
+    }
+    XFORM_BENCH_INLINE static void rotate_vectors(const Quat& q, const Vec3* in, Vec3* out, std::size_t n) noexcept {
+        const Mat3 r = glm::mat3_cast(q);
+        for (std::size_t i = 0; i < n; ++i) out[i] = r * in[i];
+    }
+    XFORM_BENCH_INLINE static void rotate_vectors_qmul(const Quat& q, const Vec3* in, Vec3* out, std::size_t n) noexcept {
+        for (std::size_t i = 0; i < n; ++i) out[i] = q * in[i];
+    }
+    XFORM_BENCH_INLINE static void to_mat3s(const Quat* in, Mat3* out, std::size_t n) noexcept {
+        for (std::size_t i = 0; i < n; ++i) out[i] = glm::mat3_cast(in[i]);
+    }
+    XFORM_BENCH_INLINE static void to_quats(const Mat3* in, Quat* out, std::size_t n) noexcept {
+        for (std::size_t i = 0; i < n; ++i) out[i] = glm::quat_cast(in[i]);
+    }
+    XFORM_BENCH_INLINE static void multiply(const Mat4* a, const Mat4* b, Mat4* out, std::size_t n) noexcept {
+        for (std::size_t i = 0; i < n; ++i) out[i] = a[i] * b[i];
+    }
+    XFORM_BENCH_INLINE static void multiply_fixed(const Mat4& a, const Mat4* b, Mat4* out, std::size_t n) noexcept {
+        for (std::size_t i = 0; i < n; ++i) out[i] = a * b[i];
+    }
+};
+
+} // namespace bench::impl
+
+#endif // XFORM_BENCH_IMPL_GLM_BATCH_HPP
