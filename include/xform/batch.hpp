@@ -63,7 +63,7 @@ XFORM_NAMESPACE_BEGIN
 /// Accuracy: transform_point's (within 3 eps of sum abs(m_ik p_k) + abs(t_i)). In place
 /// (out == in) allowed; see the contract at the top.
 template <class T>
-XFORM_HD constexpr void transform_points(const mat4<T>& m, const vec3<T>* in, vec3<T>* out, std::size_t n) noexcept {
+XFORM_VECTORIZE XFORM_HD constexpr void transform_points(const mat4<T>& m, const vec3<T>* in, vec3<T>* out, std::size_t n) noexcept {
     const T m00 = m[0].x, m01 = m[0].y, m02 = m[0].z;  // column 0
     const T m10 = m[1].x, m11 = m[1].y, m12 = m[1].z;  // column 1
     const T m20 = m[2].x, m21 = m[2].y, m22 = m[2].z;  // column 2
@@ -79,7 +79,7 @@ XFORM_HD constexpr void transform_points(const mat4<T>& m, const vec3<T>* in, ve
 /// out[i] = transform_vector(m, in[i]) for i < n: (m * (v, 0)).xyz, translation not applied.
 /// Accuracy: transform_vector's. In place (out == in) allowed.
 template <class T>
-XFORM_HD constexpr void transform_vectors(const mat4<T>& m, const vec3<T>* in, vec3<T>* out, std::size_t n) noexcept {
+XFORM_VECTORIZE XFORM_HD constexpr void transform_vectors(const mat4<T>& m, const vec3<T>* in, vec3<T>* out, std::size_t n) noexcept {
     const T m00 = m[0].x, m01 = m[0].y, m02 = m[0].z;
     const T m10 = m[1].x, m11 = m[1].y, m12 = m[1].z;
     const T m20 = m[2].x, m21 = m[2].y, m22 = m[2].z;
@@ -92,7 +92,7 @@ XFORM_HD constexpr void transform_vectors(const mat4<T>& m, const vec3<T>* in, v
 /// out[i] = m * in[i] for i < n (homogeneous 4-vectors, all four rows). Accuracy: mat4 * vec4's
 /// (within 2 eps of sum abs(m_rc v_c)). In place (out == in) allowed.
 template <class T>
-XFORM_HD constexpr void transform_vec4s(const mat4<T>& m, const vec4<T>* in, vec4<T>* out, std::size_t n) noexcept {
+XFORM_VECTORIZE XFORM_HD constexpr void transform_vec4s(const mat4<T>& m, const vec4<T>* in, vec4<T>* out, std::size_t n) noexcept {
     const T m00 = m[0].x, m01 = m[0].y, m02 = m[0].z, m03 = m[0].w;
     const T m10 = m[1].x, m11 = m[1].y, m12 = m[1].z, m13 = m[1].w;
     const T m20 = m[2].x, m21 = m[2].y, m22 = m[2].z, m23 = m[2].w;
@@ -163,7 +163,7 @@ XFORM_HD inline void transform_points_soa(const mat4<T>& m, const T* x, const T*
 /// everywhere. Accuracy: to_mat3's 4 eps per entry plus the product's 1.5 eps, so within
 /// 5.5 eps of sum abs(v_k) of the exact rotation. In place (out == in) allowed.
 template <class T>
-XFORM_HD inline void rotate_vectors(const quat<T>& q, const vec3<T>* in, vec3<T>* out, std::size_t n) noexcept {
+XFORM_VECTORIZE XFORM_HD inline void rotate_vectors(const quat<T>& q, const vec3<T>* in, vec3<T>* out, std::size_t n) noexcept {
     if (n == 0) return;
     const mat3<T> r = to_mat3(q);
     const T r00 = r[0].x, r01 = r[0].y, r02 = r[0].z;

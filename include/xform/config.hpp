@@ -86,6 +86,20 @@
 #endif
 
 // ---------------------------------------------------------------------------------------------
+// XFORM_VECTORIZE marks the batch kernels' loops (batch.hpp) for GCC's loop vectorizer with its
+// dynamic cost model, which -O3 uses: at -O2 GCC's "very cheap" model refuses any loop that
+// needs a runtime alias check, and a batch kernel that allows out == in always does (measured:
+// transform_points on 1024 float points, 1.07 ns a point without, 0.29 with; the results are the
+// same bits, the vector loop running only where the arrays do not overlap). Clang vectorizes
+// such loops at -O2 already; elsewhere it is empty.
+// ---------------------------------------------------------------------------------------------
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__) && !defined(__INTEL_COMPILER)
+#define XFORM_VECTORIZE __attribute__((optimize("-fvect-cost-model=dynamic")))
+#else
+#define XFORM_VECTORIZE
+#endif
+
+// ---------------------------------------------------------------------------------------------
 // Fast math breaks the NaN and infinity guarantees documented throughout xform.
 // ---------------------------------------------------------------------------------------------
 #if defined(__FAST_MATH__) && !defined(XFORM_ALLOW_FAST_MATH)
