@@ -9,10 +9,11 @@
 # libbenchmark-dev python3 binutils, and clang-16 for --cxx clang++-16), as root or through sudo.
 # Output: the table on stdout and in <build dir>/bench_table.md; the raw results (Google Benchmark
 # JSON, one file per op and implementation) and console logs in <build dir>/results/.
-# A full run (107 ops, 36 of them xform only) takes about 5 to 6 minutes on two cores when the
+# A full run (133 ops, 38 of them xform only) takes about 7 minutes on two cores when the
 # binaries are built: about 3 for the 68 ops of the core, rotation, transforms, Euler, Lie and
 # interpolation sources, 2 to 2.5 for the 39 hierarchy and scene-graph ops (fixed pass counts;
-# building their 1M-node fixtures takes most of it). A rebuild adds about a minute.
+# building their 1M-node fixtures takes most of it), under 2 for the 26 batch ops. A rebuild
+# adds about a minute.
 #
 # Options:
 #   --cxx COMPILER      C++ compiler (default: c++, i.e. GCC 12 on Debian 12)
