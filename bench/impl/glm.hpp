@@ -39,29 +39,55 @@ using Quat = glm::quat;
 using Mat3 = glm::mat3;
 using Mat4 = glm::mat4;
 
-inline Vec3 to_impl(const v3& p) noexcept { return Vec3(p.x, p.y, p.z); }
-inline Vec4 to_impl(const v4& p) noexcept { return Vec4(p.x, p.y, p.z, p.w); }
-/// By named fields, never through GLM's w-first constructor.
-inline Quat to_impl(const q4& p) noexcept {
-    Quat q;
-    q.x = p.x;
-    q.y = p.y;
-    q.z = p.z;
-    q.w = p.w;
-    return q;
-}
-inline Mat3 to_impl(const m3& p) noexcept {
-    Mat3 m(1.0f);
-    for (int c = 0; c < 3; ++c)
-        for (int r = 0; r < 3; ++r) m[c][r] = p.c[c][r];
-    return m;
-}
-inline Mat4 to_impl(const m4& p) noexcept {
-    Mat4 m(1.0f);
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) m[c][r] = p.c[c][r];
-    return m;
-}
+/// The conversions from and to the harness's plain data, for float and for double (batch ops);
+/// the float ones are the free to_impl / to_pod below.
+template <class T>
+struct convert {
+    static glm::vec<3, T> from(const v3& p) noexcept { return glm::vec<3, T>(p.x, p.y, p.z); }
+    static glm::vec<4, T> from(const v4& p) noexcept { return glm::vec<4, T>(p.x, p.y, p.z, p.w); }
+    /// By named fields, never through GLM's w-first constructor.
+    static glm::qua<T> from(const q4& p) noexcept {
+        glm::qua<T> q;
+        q.x = p.x;
+        q.y = p.y;
+        q.z = p.z;
+        q.w = p.w;
+        return q;
+    }
+    static glm::mat<3, 3, T> from(const m3& p) noexcept {
+        glm::mat<3, 3, T> m(T(1));
+        for (int c = 0; c < 3; ++c)
+            for (int r = 0; r < 3; ++r) m[c][r] = p.c[c][r];
+        return m;
+    }
+    static glm::mat<4, 4, T> from(const m4& p) noexcept {
+        glm::mat<4, 4, T> m(T(1));
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r) m[c][r] = p.c[c][r];
+        return m;
+    }
+    static v3 pod(const glm::vec<3, T>& v) noexcept { return {f(v.x), f(v.y), f(v.z)}; }
+    static v4 pod(const glm::vec<4, T>& v) noexcept { return {f(v.x), f(v.y), f(v.z), f(v.w)}; }
+    static q4 pod(const glm::qua<T>& q) noexcept { return {f(q.x), f(q.y), f(q.z), f(q.w)}; }
+    static m3 pod(const glm::mat<3, 3, T>& m) noexcept {
+        m3 p{};
+        for (int c = 0; c < 3; ++c)
+            for (int r = 0; r < 3; ++r) p.c[c][r] = f(m[c][r]);
+        return p;
+    }
+    static m4 pod(const glm::mat<4, 4, T>& m) noexcept {
+        m4 p{};
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r) p.c[c][r] = f(m[c][r]);
+        return p;
+    }
+};
+
+inline Vec3 to_impl(const v3& p) noexcept { return convert<float>::from(p); }
+inline Vec4 to_impl(const v4& p) noexcept { return convert<float>::from(p); }
+inline Quat to_impl(const q4& p) noexcept { return convert<float>::from(p); }
+inline Mat3 to_impl(const m3& p) noexcept { return convert<float>::from(p); }
+inline Mat4 to_impl(const m4& p) noexcept { return convert<float>::from(p); }
 
 inline float to_impl(const ang& p) noexcept { return p.a; }
 /// Euler angles in a vec3, in sequence order (GLM's builders take them as three scalars,
@@ -76,21 +102,11 @@ inline Mat4 to_impl(const rot3& p) noexcept {
     return m;
 }
 
-inline v3 to_pod(const Vec3& v) noexcept { return {v.x, v.y, v.z}; }
-inline v4 to_pod(const Vec4& v) noexcept { return {v.x, v.y, v.z, v.w}; }
-inline q4 to_pod(const Quat& q) noexcept { return {q.x, q.y, q.z, q.w}; }
-inline m3 to_pod(const Mat3& m) noexcept {
-    m3 p{};
-    for (int c = 0; c < 3; ++c)
-        for (int r = 0; r < 3; ++r) p.c[c][r] = m[c][r];
-    return p;
-}
-inline m4 to_pod(const Mat4& m) noexcept {
-    m4 p{};
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) p.c[c][r] = m[c][r];
-    return p;
-}
+inline v3 to_pod(const Vec3& v) noexcept { return convert<float>::pod(v); }
+inline v4 to_pod(const Vec4& v) noexcept { return convert<float>::pod(v); }
+inline q4 to_pod(const Quat& q) noexcept { return convert<float>::pod(q); }
+inline m3 to_pod(const Mat3& m) noexcept { return convert<float>::pod(m); }
+inline m4 to_pod(const Mat4& m) noexcept { return convert<float>::pod(m); }
 
 inline Mat4 identity_mat4() noexcept { return Mat4(1.0f); }
 inline Quat identity_quat() noexcept { return glm::identity<Quat>(); }

@@ -23,7 +23,7 @@
 namespace bench::impl {
 
 template <class T>
-struct batch {
+struct batch : convert<T> {
     using value_type = T;
     using Vec3 = glm::vec<3, T>;
     using Vec4 = glm::vec<4, T>;
@@ -31,45 +31,8 @@ struct batch {
     using Mat3 = glm::mat<3, 3, T>;
     using Mat4 = glm::mat<4, 4, T>;
 
-    static Vec3 from(const v3& p) noexcept { return Vec3(p.x, p.y, p.z); }
-    static Vec4 from(const v4& p) noexcept { return Vec4(p.x, p.y, p.z, p.w); }
-    /// By named fields, never through GLM's w-first constructor.
-    static Quat from(const q4& p) noexcept {
-        Quat q;
-        q.x = p.x;
-        q.y = p.y;
-        q.z = p.z;
-        q.w = p.w;
-        return q;
-    }
-    static Mat3 from(const m3& p) noexcept {
-        Mat3 m(T(1));
-        for (int c = 0; c < 3; ++c)
-            for (int r = 0; r < 3; ++r) m[c][r] = p.c[c][r];
-        return m;
-    }
-    static Mat4 from(const m4& p) noexcept {
-        Mat4 m(T(1));
-        for (int c = 0; c < 4; ++c)
-            for (int r = 0; r < 4; ++r) m[c][r] = p.c[c][r];
-        return m;
-    }
-
-    static v3 pod(const Vec3& v) noexcept { return {f(v.x), f(v.y), f(v.z)}; }
-    static v4 pod(const Vec4& v) noexcept { return {f(v.x), f(v.y), f(v.z), f(v.w)}; }
-    static q4 pod(const Quat& q) noexcept { return {f(q.x), f(q.y), f(q.z), f(q.w)}; }
-    static m3 pod(const Mat3& m) noexcept {
-        m3 p{};
-        for (int c = 0; c < 3; ++c)
-            for (int r = 0; r < 3; ++r) p.c[c][r] = f(m[c][r]);
-        return p;
-    }
-    static m4 pod(const Mat4& m) noexcept {
-        m4 p{};
-        for (int c = 0; c < 4; ++c)
-            for (int r = 0; r < 4; ++r) p.c[c][r] = f(m[c][r]);
-        return p;
-    }
+    using convert<T>::from;  // the conversions (impl/glm.hpp)
+    using convert<T>::pod;
 
     // ---- the loops a GLM user writes ----
     XFORM_BENCH_INLINE static void transform_points(const Mat4& m, const Vec3* in, Vec3* out, std::size_t n) noexcept {

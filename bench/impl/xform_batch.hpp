@@ -12,7 +12,7 @@
 namespace bench::impl {
 
 template <class T>
-struct batch {
+struct batch : convert<T> {
     using value_type = T;
     using Vec3 = xform::vec3<T>;
     using Vec4 = xform::vec4<T>;
@@ -20,33 +20,8 @@ struct batch {
     using Mat3 = xform::mat3<T>;
     using Mat4 = xform::mat4<T>;
 
-    static Vec3 from(const v3& p) noexcept { return {p.x, p.y, p.z}; }
-    static Vec4 from(const v4& p) noexcept { return {p.x, p.y, p.z, p.w}; }
-    static Quat from(const q4& p) noexcept { return Quat::from_xyzw(p.x, p.y, p.z, p.w); }
-    static Mat3 from(const m3& p) noexcept {
-        return Mat3::from_columns({p.c[0][0], p.c[0][1], p.c[0][2]}, {p.c[1][0], p.c[1][1], p.c[1][2]},
-                                  {p.c[2][0], p.c[2][1], p.c[2][2]});
-    }
-    static Mat4 from(const m4& p) noexcept {
-        Mat4 m(xform::uninit);
-        for (int c = 0; c < 4; ++c) m[c] = {p.c[c][0], p.c[c][1], p.c[c][2], p.c[c][3]};
-        return m;
-    }
-
-    static v3 pod(const Vec3& v) noexcept { return {f(v.x), f(v.y), f(v.z)}; }
-    static v4 pod(const Vec4& v) noexcept { return {f(v.x), f(v.y), f(v.z), f(v.w)}; }
-    static q4 pod(const Quat& q) noexcept { return {f(q.x), f(q.y), f(q.z), f(q.w)}; }
-    static m3 pod(const Mat3& m) noexcept {
-        m3 p{};
-        for (int c = 0; c < 3; ++c) p.c[c][0] = f(m[c].x), p.c[c][1] = f(m[c].y), p.c[c][2] = f(m[c].z);
-        return p;
-    }
-    static m4 pod(const Mat4& m) noexcept {
-        m4 p{};
-        for (int c = 0; c < 4; ++c)
-            p.c[c][0] = f(m[c].x), p.c[c][1] = f(m[c].y), p.c[c][2] = f(m[c].z), p.c[c][3] = f(m[c].w);
-        return p;
-    }
+    using convert<T>::from;  // the conversions (impl/xform.hpp)
+    using convert<T>::pod;
 
     // ---- the batch ops: one call each ----
     XFORM_BENCH_INLINE static void transform_points(const Mat4& m, const Vec3* in, Vec3* out, std::size_t n) noexcept {
