@@ -68,8 +68,8 @@
 // XFORM_INLINE forces inlining of the small hot operators (vector arithmetic, matrix and
 // quaternion products), which GCC at -O2 and Clang otherwise keep out of line inside larger
 // products (XFORM_INLINE_LAMBDA, after a lambda's parameter list, does the same for the
-// helper lambdas of a loop). XFORM_COLD marks rarely taken fallbacks (under/overflow rescaling) so they stay out
-// of the hot path.
+// helper lambdas of a loop). XFORM_COLD marks rarely taken fallbacks (under/overflow
+// rescaling) so they stay out of the hot path.
 // ---------------------------------------------------------------------------------------------
 #if defined(__CUDACC__)
 #define XFORM_INLINE __forceinline__

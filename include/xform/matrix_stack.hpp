@@ -75,7 +75,7 @@ public:
     }
 
 private:
-    // One more level of storage (the cold path of push, kept out of the inlined body).
+    // One more level of storage: the rarely taken growth path of push and push_replace.
     bool grow() noexcept { return levels_.try_push_back(matrix_type{}); }
 
     matrix_type base_{};
