@@ -53,3 +53,6 @@ endif()
 if(XFORM_BUILD_EXAMPLES)
     add_subdirectory(examples)
 endif()
+
+# The API reference: a docs target when Doxygen is found (cmake/xformDocs.cmake).
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/xformDocs.cmake)

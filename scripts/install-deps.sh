@@ -16,6 +16,7 @@ default_packages=(
     libc++-16-dev libc++abi-16-dev   # libc++ builds
     python3                          # benchmark table
     pkgconf                          # pkg-config, for the packaging.pkgconfig case
+    doxygen                          # API reference (the docs target, ctest docs.doxygen)
 )
 if [[ -n "${XFORM_DEPS:-}" ]]; then
     read -r -a packages <<<"${XFORM_DEPS}"
