@@ -108,3 +108,20 @@ if(XFORM_TEST_PACKAGING)
             SKIP_REGULAR_EXPRESSION "XFORM_SKIP:")
     endforeach()
 endif()
+
+# ---- format: <xform/format.hpp> with libc++'s <format> ------------------------------------------
+#   format.libcxx   tests/standalone/format_libcxx.cpp built with clang++-16 -stdlib=libc++
+#                   -fexperimental-library -std=c++20 and the warnings as errors, then run: exact
+#                   strings, and equality with operator<<. Skipped without clang++-16 or libc++.
+# (With libstdc++ 12, which has no <format>, the header is empty; standalone.headers covers that.)
+find_program(XFORM_FORMAT_CXX NAMES clang++-16 DOC "clang++ with libc++ 16, for the format.libcxx ctest case")
+set(xform_format_warnings "")
+if(XFORM_GNU_LIKE)
+    string(REPLACE ";" " " xform_format_warnings "${XFORM_WARNING_FLAGS}")
+endif()
+add_test(NAME format.libcxx
+    COMMAND "${CMAKE_COMMAND}" "-DCXX=${XFORM_FORMAT_CXX}" "-DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include"
+            "-DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/standalone/format_libcxx.cpp"
+            "-DWORK_DIR=${XFORM_EXTRA_BINARY_DIR}/format" "-DWARNINGS=${xform_format_warnings}"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/standalone/check_format.cmake")
+set_tests_properties(format.libcxx PROPERTIES LABELS format SKIP_REGULAR_EXPRESSION "XFORM_SKIP:")
