@@ -125,3 +125,30 @@ add_test(NAME format.libcxx
             "-DWORK_DIR=${XFORM_EXTRA_BINARY_DIR}/format" "-DWARNINGS=${xform_format_warnings}"
             -P "${CMAKE_CURRENT_SOURCE_DIR}/standalone/check_format.cmake")
 set_tests_properties(format.libcxx PROPERTIES LABELS format SKIP_REGULAR_EXPRESSION "XFORM_SKIP:")
+
+# ---- cuda: every header as device code, and a kernel that uses the library ---------------------
+# clang++ -x cuda --cuda-device-only -nocudainc -nocudalib (no CUDA install needed) and, where the
+# machine has it, nvcc; see tests/cuda/check_cuda.cmake. CUDACXX or XFORM_NVCC picks another nvcc.
+find_program(XFORM_CUDA_CLANG NAMES clang++-16 clang++ DOC "clang++ for the CUDA device-compile check")
+if(DEFINED ENV{CUDACXX} AND NOT XFORM_NVCC)
+    set(XFORM_NVCC "$ENV{CUDACXX}" CACHE FILEPATH "nvcc for the CUDA device-compile check")
+endif()
+find_program(XFORM_NVCC nvcc HINTS ENV CUDA_PATH PATH_SUFFIXES bin PATHS /usr/local/cuda/bin
+    DOC "nvcc for the CUDA device-compile check")
+set(xform_cuda_clang "")
+if(XFORM_CUDA_CLANG)
+    set(xform_cuda_clang "${XFORM_CUDA_CLANG}")
+endif()
+set(xform_cuda_nvcc "")
+if(XFORM_NVCC)
+    set(xform_cuda_nvcc "${XFORM_NVCC}")
+endif()
+set(xform_cuda_host "")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    set(xform_cuda_host "${CMAKE_CXX_COMPILER}")
+endif()
+add_test(NAME cuda.device_compile
+    COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" "-DWORK_DIR=${XFORM_EXTRA_BINARY_DIR}/cuda"
+            "-DCLANG=${xform_cuda_clang}" "-DNVCC=${xform_cuda_nvcc}" "-DHOST_CXX=${xform_cuda_host}"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/cuda/check_cuda.cmake")
+set_tests_properties(cuda.device_compile PROPERTIES LABELS cuda TIMEOUT 600 SKIP_REGULAR_EXPRESSION "XFORM_SKIP:")

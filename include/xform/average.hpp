@@ -119,7 +119,7 @@ struct quat_outer_sum {
 template <class T>
 struct weight_scale {
     T s1 = T(0), s2 = T(0);
-    XFORM_HD weight_scale() noexcept = default;
+    weight_scale() noexcept = default;
     XFORM_HD explicit weight_scale(T wmax) noexcept {
         int e = 0;
         static_cast<void>(std::frexp(wmax, &e));
@@ -139,7 +139,7 @@ template <class T>
 XFORM_HD inline void jacobi_eigen_sym4(T (&a)[4][4], T (&v)[4][4], T tol) noexcept {
     for (int r = 0; r < 4; ++r)
         for (int c = 0; c < 4; ++c) v[r][c] = r == c ? T(1) : T(0);
-    const T big = T(1) / std::numeric_limits<T>::epsilon();
+    const T big = T(1) / detail::limits<T>::epsilon();
     for (int sweep = 0; sweep < 16; ++sweep) {
         bool rotated = false;
         for (int p = 0; p < 3; ++p)
@@ -180,7 +180,7 @@ XFORM_HD inline mean_rotation_result<T> mean_fallback(mean_status status) noexce
     mean_rotation_result<T> r;
     r.status = status;
     if (status == mean_status::not_finite) {
-        const T nan = std::numeric_limits<T>::quiet_NaN();
+        const T nan = detail::limits<T>::quiet_NaN();
         r.mean = quat<T>::from_xyzw(nan, nan, nan, nan);
         r.eigenvalue_gap = r.largest_eigenvalue = nan;
     }
@@ -200,7 +200,7 @@ XFORM_HD inline mean_rotation_result<T> markley_mean(const quat_outer_sum<T>& m)
         }
     const T tr = (a[0][0] + a[1][1]) + (a[2][2] + a[3][3]);
     if (!(tr > T(0))) return mean_fallback<T>(mean_status::zero_weight);
-    const T e = std::numeric_limits<T>::epsilon();
+    const T e = detail::limits<T>::epsilon();
     T m0[4][4];
     for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j) m0[i][j] = a[i][j];
@@ -209,7 +209,7 @@ XFORM_HD inline mean_rotation_result<T> markley_mean(const quat_outer_sum<T>& m)
     int i1 = 0;
     for (int i = 1; i < 4; ++i)
         if (a[i][i] > a[i1][i1]) i1 = i;
-    T l2 = -std::numeric_limits<T>::infinity();
+    T l2 = -detail::limits<T>::infinity();
     for (int i = 0; i < 4; ++i)
         if (i != i1 && a[i][i] > l2) l2 = a[i][i];
     const T l1 = a[i1][i1];
@@ -232,7 +232,7 @@ template <class T>
 XFORM_HD inline weight_scale<T> checked_weight_scale(const T* w, std::size_t count, mean_status& status) noexcept {
     T wmax = T(0);
     for (std::size_t i = 0; i < count; ++i) {
-        if (!(w[i] >= T(0) && w[i] <= std::numeric_limits<T>::max())) {
+        if (!(w[i] >= T(0) && w[i] <= detail::limits<T>::max())) {
             status = mean_status::invalid_weight;
             return {};
         }
@@ -274,7 +274,7 @@ XFORM_HD inline geodesic_mean_result<T> karcher_mean(const quat<T>* q, std::size
     r.mean = start.mean;
     r.status = start.status;
     if (start.status != mean_status::ok && start.status != mean_status::ill_defined) return r;
-    const T e = std::numeric_limits<T>::epsilon();
+    const T e = detail::limits<T>::epsilon();
     quat<T> m = start.mean;
     for (int it = 0; it < max_iterations; ++it) {
         compensated_sum<T> g[3], wsum;

@@ -59,7 +59,7 @@ struct aabb {
 
     /// The canonical empty box: lo = +inf, hi = -inf.
     XFORM_HD constexpr aabb() noexcept
-        : lo(std::numeric_limits<T>::infinity()), hi(-std::numeric_limits<T>::infinity()) {}
+        : lo(detail::limits<T>::infinity()), hi(-detail::limits<T>::infinity()) {}
     /// Leaves the coordinates uninitialized (for large arrays filled later).
     XFORM_HD explicit aabb(uninit_t) noexcept : lo(uninit), hi(uninit) {}
     /// Explicit conversion between float and double: each coordinate rounded to nearest, so a
@@ -72,7 +72,7 @@ struct aabb {
     [[nodiscard]] XFORM_HD static constexpr aabb empty() noexcept { return {}; }
     /// All of space: lo = -inf, hi = +inf.
     [[nodiscard]] XFORM_HD static constexpr aabb infinite() noexcept {
-        return from_lo_hi(vec3<T>(-std::numeric_limits<T>::infinity()), vec3<T>(std::numeric_limits<T>::infinity()));
+        return from_lo_hi(vec3<T>(-detail::limits<T>::infinity()), vec3<T>(detail::limits<T>::infinity()));
     }
     /// The box with exactly these corners, stored as given: lo > hi in some axis gives an empty
     /// (not canonical) box, a NaN gives a NaN box.
@@ -126,7 +126,7 @@ struct aabb2 {
 
     /// The canonical empty box: lo = +inf, hi = -inf.
     XFORM_HD constexpr aabb2() noexcept
-        : lo(std::numeric_limits<T>::infinity()), hi(-std::numeric_limits<T>::infinity()) {}
+        : lo(detail::limits<T>::infinity()), hi(-detail::limits<T>::infinity()) {}
     /// Leaves the coordinates uninitialized (for large arrays filled later).
     XFORM_HD explicit aabb2(uninit_t) noexcept : lo(uninit), hi(uninit) {}
     /// Explicit conversion between float and double (rounded to nearest, see aabb).
@@ -137,7 +137,7 @@ struct aabb2 {
     [[nodiscard]] XFORM_HD static constexpr aabb2 empty() noexcept { return {}; }
     /// The whole plane: lo = -inf, hi = +inf.
     [[nodiscard]] XFORM_HD static constexpr aabb2 infinite() noexcept {
-        return from_lo_hi(vec2<T>(-std::numeric_limits<T>::infinity()), vec2<T>(std::numeric_limits<T>::infinity()));
+        return from_lo_hi(vec2<T>(-detail::limits<T>::infinity()), vec2<T>(detail::limits<T>::infinity()));
     }
     /// The box with exactly these corners, stored as given (see aabb::from_lo_hi).
     [[nodiscard]] XFORM_HD static constexpr aabb2 from_lo_hi(const vec2<T>& lo_, const vec2<T>& hi_) noexcept {
@@ -229,8 +229,8 @@ XFORM_HD constexpr vec3<T> midpoint(const vec3<T>& lo, const vec3<T>& hi) noexce
 template <class B>
 XFORM_HD constexpr B nan_box() noexcept {
     using V = typename B::vec_type;
-    return B::from_lo_hi(V(std::numeric_limits<typename B::value_type>::quiet_NaN()),
-                         V(std::numeric_limits<typename B::value_type>::quiet_NaN()));
+    return B::from_lo_hi(V(detail::limits<typename B::value_type>::quiet_NaN()),
+                         V(detail::limits<typename B::value_type>::quiet_NaN()));
 }
 
 // Homogeneous helpers shared by the 3D (mat4, vec4) and 2D (mat3, vec3) projections.
@@ -528,7 +528,7 @@ XFORM_HD constexpr B project_box_clipped_impl(const M& m, const B& b, typename B
     constexpr int nc = 1 << B::dim;
     using T = typename B::value_type;
     using V = typename B::vec_type;
-    if (!(w_min >= std::numeric_limits<T>::min())) w_min = std::numeric_limits<T>::min();
+    if (!(w_min >= detail::limits<T>::min())) w_min = detail::limits<T>::min();
     if (has_nan(b)) return nan_box<B>();
     if (is_empty(b)) return B::empty();
     const projected_corners<B, M> c = homogeneous_corners(m, b);

@@ -15,7 +15,7 @@
 // define XFORM_NO_SIMD to force the scalar reference path. The level is part of the inline
 // namespace, so translation units built with different flags link without ODR violations.
 // ---------------------------------------------------------------------------------------------
-#if defined(XFORM_NO_SIMD) || defined(__CUDACC__) || defined(__CUDA_ARCH__)
+#if defined(XFORM_NO_SIMD) || defined(__CUDACC__) || defined(__CUDA__) || defined(__CUDA_ARCH__)
 #define XFORM_SIMD_LEVEL 0
 #define XFORM_SIMD_NAME scalar
 #elif defined(__AVX512F__) && defined(__AVX512VL__) && defined(__FMA__)
@@ -58,8 +58,10 @@
 // ---------------------------------------------------------------------------------------------
 // Host/device annotation for CUDA (nvcc, or clang -x cuda).
 // ---------------------------------------------------------------------------------------------
-#if defined(__CUDACC__) || defined(__HIP__)
-#define XFORM_HD __host__ __device__
+// Spelled as attributes (what CUDA's __host__ __device__ expand to), so that no CUDA header is
+// needed: nvcc, and clang -x cuda with or without the CUDA headers (-nocudainc).
+#if defined(__CUDACC__) || defined(__CUDA__) || defined(__HIP__)
+#define XFORM_HD __attribute__((host)) __attribute__((device))
 #else
 #define XFORM_HD
 #endif
@@ -71,9 +73,9 @@
 // helper lambdas of a loop). XFORM_COLD marks rarely taken fallbacks (under/overflow
 // rescaling) so they stay out of the hot path.
 // ---------------------------------------------------------------------------------------------
-#if defined(__CUDACC__)
-#define XFORM_INLINE __forceinline__
-#define XFORM_COLD __noinline__
+#if defined(__CUDACC__) || defined(__CUDA__)
+#define XFORM_INLINE inline __attribute__((always_inline))
+#define XFORM_COLD __attribute__((noinline))
 #define XFORM_INLINE_LAMBDA
 #elif defined(__GNUC__) || defined(__clang__)
 #define XFORM_INLINE inline __attribute__((always_inline))

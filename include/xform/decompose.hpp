@@ -187,7 +187,7 @@ XFORM_HD inline gram_schmidt_qr<T> decompose_linear(const mat3<T>& l, reflection
 
 template <class T>
 XFORM_HD inline decomposition<T> nan_decomposition() noexcept {
-    const T n = std::numeric_limits<T>::quiet_NaN();
+    const T n = detail::limits<T>::quiet_NaN();
     decomposition<T> d;
     d.translation = vec3<T>(n);
     d.rotation = quat<T>(vec3<T>(n), n);
@@ -219,7 +219,7 @@ template <class T>
 [[nodiscard]] XFORM_HD inline decomposition<T> decompose(const mat4<T>& m, reflection_policy policy = reflection_policy::negate_z,
                                                          type_identity_t<T> tol_eps = 16) noexcept {
     if (!is_finite(m)) return detail::nan_decomposition<T>();
-    const T tol = tol_eps * std::numeric_limits<T>::epsilon();
+    const T tol = tol_eps * detail::limits<T>::epsilon();
     decomposition<T> d;
     d.translation = m[3].xyz();
     detail::decompose_linear(linear_part(m), policy, tol, d);
@@ -239,7 +239,7 @@ template <class T>
                                                                     reflection_policy policy = reflection_policy::negate_z,
                                                                     type_identity_t<T> tol_eps = 16) noexcept {
     if (!is_finite(m)) return detail::nan_decomposition<T>();
-    const T tol = tol_eps * std::numeric_limits<T>::epsilon();
+    const T tol = tol_eps * detail::limits<T>::epsilon();
     decomposition<T> d;
     d.translation = m[3].xyz();
     const detail::gram_schmidt_qr<T> f = detail::decompose_linear(linear_part(m), policy, tol, d);

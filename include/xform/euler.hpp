@@ -216,7 +216,7 @@ template <class T>
     {  // NaN anywhere: NaN angles, no lock (not every entry is read on every path below)
         const T sum = (r[0].x + r[0].y + r[0].z) + (r[1].x + r[1].y + r[1].z) + (r[2].x + r[2].y + r[2].z);
         if (sum != sum) {
-            const T n = std::numeric_limits<T>::quiet_NaN();
+            const T n = detail::limits<T>::quiet_NaN();
             return {{n, n, n}, n, false};
         }
     }
@@ -224,7 +224,7 @@ template <class T>
     const T sg[3] = {T(1), T(1), static_cast<T>(f.s)};
     // M_rc = s_r s_c R(axis_r, axis_c)
     auto m = [&](int row, int col) { return sg[row] * sg[col] * r[ax[col]][ax[row]]; };
-    const T tol = threshold_eps * std::numeric_limits<T>::epsilon();
+    const T tol = threshold_eps * detail::limits<T>::epsilon();
     if (!f.proper) {
         // M = Rx(a) Ry(b) Rz(c): M02 = sin b, hypot(M00, M01) = cos b >= 0,
         // (M12, M22) = cos b (-sin a, cos a); residual Rx(-a) M = Ry(b) Rz(c): (N10, N11) = (sin c, cos c).
@@ -262,7 +262,7 @@ template <class T>
                                                               type_identity_t<T> threshold_eps = 2) noexcept {
     const detail::frame f = detail::frame_of(order);
     if (q0.x != q0.x || q0.y != q0.y || q0.z != q0.z || q0.w != q0.w) {
-        const T n = std::numeric_limits<T>::quiet_NaN();
+        const T n = detail::limits<T>::quiet_NaN();
         return {{n, n, n}, n, false};
     }
     // One representative of {q, -q} (bitwise, signed zeros included), so that both give the same
@@ -275,7 +275,7 @@ template <class T>
     const T v[3] = {q.x, q.y, q.z};
     // quaternion of M: (x', y', z', w) = (q_i, q_j, s q_k, w)
     const T x = v[f.i], y = v[f.j], z = static_cast<T>(f.s) * v[f.k], w = q.w;
-    const T tol = threshold_eps * std::numeric_limits<T>::epsilon();
+    const T tol = threshold_eps * detail::limits<T>::epsilon();
     if (f.proper) {
         // Rx(a) Ry(b) Rx(c): w = cB cos(A+C), x = cB sin(A+C), y = sB cos(A-C), z = sB sin(A-C)
         // with A, B, C the half angles.

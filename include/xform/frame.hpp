@@ -59,7 +59,7 @@ namespace detail {
 
 template <class T>
 XFORM_HD constexpr mat3<T> frame_nan_mat3() noexcept {
-    const T n = std::numeric_limits<T>::quiet_NaN();
+    const T n = detail::limits<T>::quiet_NaN();
     return {vec3<T>(n), vec3<T>(n), vec3<T>(n)};
 }
 
@@ -81,7 +81,7 @@ XFORM_HD constexpr mat3<T> frame_polish_orthogonal(const mat3<T>& x) noexcept {
 // information: the computed cross product is then mostly rounding (about 3.5 eps).
 template <class T>
 XFORM_HD constexpr T frame_parallel_tolerance() noexcept {
-    return T(16) * std::numeric_limits<T>::epsilon();
+    return T(16) * detail::limits<T>::epsilon();
 }
 
 // R s for the rotation R of least angle taking the unit vector a to the unit vector b, where s is
@@ -185,7 +185,7 @@ inline constexpr int polar_newton_max_iterations = 16;
 // of that, below eps / 2. Precondition: det n > 0 and n well scaled (entries about 1).
 template <class T>
 XFORM_HD inline polar_newton_result<T> polar_newton(const mat3<T>& n) noexcept {
-    const T stop = std::sqrt(std::numeric_limits<T>::epsilon());
+    const T stop = std::sqrt(detail::limits<T>::epsilon());
     mat3<T> x = n;
     bool scaled = true;
     for (int k = 1; k <= polar_newton_max_iterations; ++k) {
@@ -212,7 +212,7 @@ XFORM_HD inline bool frame_newton_applicable(const mat3<T>& n) noexcept {
     const mat3<T> cof = frame_cofactor(n);
     const T det = dot(n[0], cof[0]);
     const T n2 = frame_fro2(n), c2 = frame_fro2(cof);
-    return det > T(16) * std::numeric_limits<T>::epsilon() * std::sqrt(n2 * c2) && c2 > T(1e-6) * (n2 * n2);
+    return det > T(16) * detail::limits<T>::epsilon() * std::sqrt(n2 * c2) && c2 > T(1e-6) * (n2 * n2);
 }
 
 // A unit vector perpendicular to the unit vector u: the coordinate axis least aligned with u (the
@@ -337,10 +337,10 @@ template <class T>
 [[nodiscard]] XFORM_HD inline svd_result<T> svd(const mat3<T>& m) noexcept {
     if (!is_finite(m)) {
         const mat3<T> n = detail::frame_nan_mat3<T>();
-        return {n, vec3<T>(std::numeric_limits<T>::quiet_NaN()), n};
+        return {n, vec3<T>(detail::limits<T>::quiet_NaN()), n};
     }
     if (max_abs(m) == T(0)) return {mat3<T>::identity(), vec3<T>(), mat3<T>::identity()};
-    const T eps = std::numeric_limits<T>::epsilon();
+    const T eps = detail::limits<T>::epsilon();
     int e = 0;
     const mat3<T> n = detail::frame_scale_pow2(m, e);
     mat3<T> a = n;
@@ -491,7 +491,7 @@ template <class T>
 template <class T>
 [[nodiscard]] XFORM_HD inline mat3<T> orthonormalize_gram_schmidt(const mat3<T>& m) noexcept {
     if (!is_finite(m)) return detail::frame_nan_mat3<T>();
-    const T tol = T(16) * std::numeric_limits<T>::epsilon();
+    const T tol = T(16) * detail::limits<T>::epsilon();
     mat3<T> r;
     r[0] = normalize(m[0]);
     if (r[0].x == T(0) && r[0].y == T(0) && r[0].z == T(0)) r[0] = vec3<T>::unit_x();
@@ -555,7 +555,7 @@ XFORM_HD inline quat<T> rotation_between_scaled(const vec3<T>& a, const vec3<T>&
 // The rare path of rotation_between: NaN or infinity, a zero, tiny or huge vector.
 template <class T>
 XFORM_HD XFORM_COLD quat<T> rotation_between_rescaled(const vec3<T>& a, const vec3<T>& b) noexcept {
-    const T nan = std::numeric_limits<T>::quiet_NaN();
+    const T nan = detail::limits<T>::quiet_NaN();
     if (!is_finite(a) || !is_finite(b)) return quat<T>(vec3<T>(nan), nan);
     if (max_abs(a) == T(0) || max_abs(b) == T(0)) return quat<T>();
     const vec3<T> as = frame_scale_pow2_vec(a), bs = frame_scale_pow2_vec(b);

@@ -127,7 +127,7 @@ XFORM_HD inline std::optional<M> try_inverse_gj(const M& m, typename M::value_ty
     M x(uninit);
     if (!gauss_jordan(n, x)) return std::nullopt;
     // |x|_F may overflow to inf for a nearly singular n: then the test fails, as it should.
-    if (!(T(1) > tol_eps * std::numeric_limits<T>::epsilon() * frobenius_unscaled(n) * frobenius_unscaled(x)))
+    if (!(T(1) > tol_eps * detail::limits<T>::epsilon() * frobenius_unscaled(n) * frobenius_unscaled(x)))
         return std::nullopt;
     for (int c = 0; c < M::size; ++c) x[c] = x[c] / s;
     if (!is_finite(x)) return std::nullopt;

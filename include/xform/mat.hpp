@@ -312,7 +312,7 @@ template <class T>
         d = detail::max_nan(d, detail::max_abs_diff(a[c], b[c]));
         m = detail::max_nan(m, detail::max_nan(detail::max_finite_abs(a[c]), detail::max_finite_abs(b[c])));
     }
-    return d <= tol_eps * std::numeric_limits<T>::epsilon() * detail::max_nan(T(1), m);
+    return d <= tol_eps * detail::limits<T>::epsilon() * detail::max_nan(T(1), m);
 }
 template <class T>
 [[nodiscard]] XFORM_HD constexpr bool approx_equal(const mat3<T>& a, const mat3<T>& b, type_identity_t<T> tol_eps = 4) noexcept {
@@ -321,7 +321,7 @@ template <class T>
         d = detail::max_nan(d, detail::max_abs_diff(a[c], b[c]));
         m = detail::max_nan(m, detail::max_nan(detail::max_finite_abs(a[c]), detail::max_finite_abs(b[c])));
     }
-    return d <= tol_eps * std::numeric_limits<T>::epsilon() * detail::max_nan(T(1), m);
+    return d <= tol_eps * detail::limits<T>::epsilon() * detail::max_nan(T(1), m);
 }
 template <class T>
 [[nodiscard]] XFORM_HD constexpr bool approx_equal(const mat4<T>& a, const mat4<T>& b, type_identity_t<T> tol_eps = 4) noexcept {
@@ -330,7 +330,7 @@ template <class T>
         d = detail::max_nan(d, detail::max_abs_diff(a[c], b[c]));
         m = detail::max_nan(m, detail::max_nan(detail::max_finite_abs(a[c]), detail::max_finite_abs(b[c])));
     }
-    return d <= tol_eps * std::numeric_limits<T>::epsilon() * detail::max_nan(T(1), m);
+    return d <= tol_eps * detail::limits<T>::epsilon() * detail::max_nan(T(1), m);
 }
 
 /// True when every element is finite.

@@ -195,7 +195,7 @@ template <class T>
 /// NaN gives false.
 template <class T>
 [[nodiscard]] XFORM_HD inline bool same_rotation(const quat<T>& a, const quat<T>& b, type_identity_t<T> tol_eps = 4) noexcept {
-    return angular_distance(a, b) <= tol_eps * std::numeric_limits<T>::epsilon();
+    return angular_distance(a, b) <= tol_eps * detail::limits<T>::epsilon();
 }
 
 /// Component-wise approximate equality (no sign folding), tolerance in units of epsilon as

@@ -77,7 +77,7 @@ template <class T>
     if (!(a > T(0))) return quat<T>(v * T(0) * t, m);  // real q: (0, |q|^t); NaN propagates
     const T alpha = std::atan2(a, c.w);
     const T phi = t * alpha;
-    if (alpha < std::numeric_limits<T>::min()) {
+    if (alpha < detail::limits<T>::min()) {
         // a subnormal half angle keeps few bits: sin(t alpha) / a = t sinc(t alpha) alpha / a with
         // alpha / a = 1 / w (alpha is that tiny only for a << w)
         const T sinc = phi == T(0) ? T(1) : std::sin(phi) / phi;
@@ -96,7 +96,7 @@ template <class T>
     const quat<T> c = q.w < T(0) ? -q : q;
     const T h = T(0.5) * length(c.xyzw()) + T(0.5) * c.w;
     if (h == T(0)) return quat<T>::zero();
-    if (!(h < std::numeric_limits<T>::infinity())) return pow(q, T(0.5));  // infinite (or NaN) q
+    if (!(h < detail::limits<T>::infinity())) return pow(q, T(0.5));  // infinite (or NaN) q
     const T r = std::sqrt(h);
     return quat<T>(c.vec() * (T(0.5) / r), h / r);
 }

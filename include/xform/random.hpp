@@ -54,8 +54,8 @@ struct sin_cos {
 };
 template <class T>
 XFORM_HD inline sin_cos<T> sin_cos_turns(T u) noexcept {
-    if (!(std::fabs(u) <= std::numeric_limits<T>::max())) {
-        const T nan = std::numeric_limits<T>::quiet_NaN();
+    if (!(std::fabs(u) <= detail::limits<T>::max())) {
+        const T nan = detail::limits<T>::quiet_NaN();
         return {nan, nan};
     }
     T whole;

@@ -95,7 +95,7 @@ template <class T>
 /// infinity) an empty optional.
 template <class T>
 [[nodiscard]] XFORM_HD inline std::optional<rigid<T>> try_to_rigid(const mat4<T>& m, type_identity_t<T> tol_eps = 64) noexcept {
-    const T tol = tol_eps * std::numeric_limits<T>::epsilon();
+    const T tol = tol_eps * detail::limits<T>::epsilon();
     if (!is_finite(m)) return std::nullopt;
     if (!(std::fabs(m[0].w) <= tol && std::fabs(m[1].w) <= tol && std::fabs(m[2].w) <= tol && std::fabs(m[3].w - T(1)) <= tol))
         return std::nullopt;

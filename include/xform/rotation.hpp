@@ -125,7 +125,7 @@ template <class T>
 /// most tol_eps * eps in magnitude and det(R) > 0. NaN or infinity gives false.
 template <class T>
 [[nodiscard]] XFORM_HD inline bool is_rotation(const mat3<T>& r, type_identity_t<T> tol_eps = 16) noexcept {
-    const T tol = tol_eps * std::numeric_limits<T>::epsilon();
+    const T tol = tol_eps * detail::limits<T>::epsilon();
     const mat3<T> p = transpose(r) * r;
     const T e = max_abs(p - mat3<T>::identity());
     return e <= tol && determinant(r) > T(0);

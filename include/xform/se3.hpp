@@ -140,32 +140,27 @@ template <class T>
 namespace detail {
 
 // Taylor coefficients, in s = t^2, of (t^2 + 2 cos t - 2)/(2 t^4) = sum (-1)^k s^k / (2k + 4)!.
-constexpr double series_se3_d[12] = {1.0 / 24.0,
-                                     -1.0 / 720.0,
-                                     1.0 / 40320.0,
-                                     -2.755731922398589e-07,
-                                     2.08767569878681e-09,
-                                     -1.1470745597729725e-11,
-                                     4.779477332387385e-14,
-                                     -1.5619206968586225e-16,
-                                     4.110317623312165e-19,
-                                     -8.896791392450574e-22,
-                                     1.6117375710961184e-24,
-                                     -2.4795962632247976e-27};
+struct series_se3_d {
+    static constexpr std::size_t size = 12;
+    XFORM_HD static constexpr double at(std::size_t k) noexcept {
+        constexpr double c[12] = {
+            1.0 / 24.0, -1.0 / 720.0, 1.0 / 40320.0, -2.755731922398589e-07, 2.08767569878681e-09,
+            -1.1470745597729725e-11, 4.779477332387385e-14, -1.5619206968586225e-16, 4.110317623312165e-19,
+            -8.896791392450574e-22, 1.6117375710961184e-24, -2.4795962632247976e-27};
+        return c[k];
+    }
+};
 // Taylor coefficients, in s = t^2, of (2t - 3 sin t + t cos t)/(2 t^5) = sum (-1)^k (k + 1) s^k / (2k + 5)!.
-constexpr double series_se3_e[13] = {1.0 / 120.0,
-                                     -1.0 / 2520.0,
-                                     8.267195767195768e-06,
-                                     -1.0020843354176688e-07,
-                                     8.029521918410807e-10,
-                                     -4.58829823909189e-12,
-                                     1.9680200780418645e-14,
-                                     -6.576508197299464e-17,
-                                     1.7615646957052136e-19,
-                                     -3.868170170630684e-22,
-                                     7.091645312822921e-25,
-                                     -1.1020427836554655e-27,
-                                     1.4702951752382032e-30};
+struct series_se3_e {
+    static constexpr std::size_t size = 13;
+    XFORM_HD static constexpr double at(std::size_t k) noexcept {
+        constexpr double c[13] = {
+            1.0 / 120.0, -1.0 / 2520.0, 8.267195767195768e-06, -1.0020843354176688e-07, 8.029521918410807e-10,
+            -4.58829823909189e-12, 1.9680200780418645e-14, -6.576508197299464e-17, 1.7615646957052136e-19,
+            -3.868170170630684e-22, 7.091645312822921e-25, -1.1020427836554655e-27, 1.4702951752382032e-30};
+        return c[k];
+    }
+};
 
 // Q(rho, phi) of the SE(3) left Jacobian in the unit-axis form (N = hat(n), R = hat(rho)):
 // Q = R/2 + q1 (N R + R N) + (q2 - 3 q3) N R N + q3 (N N R + R N N) + q4 (N R N N + N N R N),
@@ -181,8 +176,8 @@ XFORM_HD inline mat3<T> se3_q(const vec3<T>& rho, const axis_angle_sc<T>& e) noe
     const T q1 = q2 / t;
     if (t < T(2.5)) {
         const T s = t * t;
-        q3 = s * horner<series_terms<T>(7, 12)>(series_se3_d, s);
-        q4 = t * s * horner<series_terms<T>(7, 13)>(series_se3_e, s);
+        q3 = s * horner<series_terms<T>(7, 12)>(series_se3_d{}, s);
+        q4 = t * s * horner<series_terms<T>(7, 13)>(series_se3_e{}, s);
     } else {
         const T st = std::sin(t), ct = std::cos(t);
         q3 = T(0.5) - T(2) * e.sh * e.sh / t / t;

@@ -49,33 +49,51 @@ XFORM_NAMESPACE_BEGIN
 
 namespace detail {
 
-// Horner evaluation of sum_{k < N} c[k] s^k, unrolled at compile time (the coefficients fold to
-// constants of T).
-template <std::size_t N, class T, std::size_t M, std::size_t... I>
-XFORM_HD XFORM_INLINE T horner_unrolled(const double (&c)[M], T s, std::index_sequence<I...>) noexcept {
-    T r = static_cast<T>(c[N - 1]);
-    ((r = r * s + static_cast<T>(c[N - 2 - I])), ...);
+// Horner evaluation of sum_{k < N} C::at(k) s^k, unrolled at compile time. C is a coefficient
+// table (a struct with `size` and a constexpr `at(k)`, not an array: a namespace-scope array is a
+// host variable, out of reach of CUDA device code); each coefficient is a constant expression.
+template <class C, std::size_t K>
+struct series_coefficient {
+    static constexpr double value = C::at(K);
+};
+template <std::size_t N, class T, class C, std::size_t... I>
+XFORM_HD XFORM_INLINE T horner_unrolled(C, T s, std::index_sequence<I...>) noexcept {
+    T r = static_cast<T>(series_coefficient<C, N - 1>::value);
+    ((r = r * s + static_cast<T>(series_coefficient<C, N - 2 - I>::value)), ...);
     return r;
 }
-template <std::size_t N, class T, std::size_t M>
-XFORM_HD XFORM_INLINE T horner(const double (&c)[M], T s) noexcept {
-    static_assert(N >= 1 && N <= M, "xform: series length");
+template <std::size_t N, class T, class C>
+XFORM_HD XFORM_INLINE T horner(C c, T s) noexcept {
+    static_assert(N >= 1 && N <= C::size, "xform: series length");
     return horner_unrolled<N>(c, s, std::make_index_sequence<N - 1>{});
 }
 
 // Taylor coefficients, in s = t^2, of (t - sin t)/t^3 = sum (-1)^k s^k / (2k + 3)!.
-constexpr double series_t_minus_sin_over_t3[10] = {
-    1.0 / 6.0, -1.0 / 120.0, 1.0 / 5040.0, -1.0 / 362880.0, 2.505210838544172e-08,
-    -1.6059043836821613e-10, 7.647163731819816e-13, -2.8114572543455206e-15, 8.22063524662433e-18, -1.9572941063391263e-20};
+struct series_t_minus_sin_over_t3 {
+    static constexpr std::size_t size = 10;
+    XFORM_HD static constexpr double at(std::size_t k) noexcept {
+        constexpr double c[10] = {
+            1.0 / 6.0, -1.0 / 120.0, 1.0 / 5040.0, -1.0 / 362880.0, 2.505210838544172e-08, -1.6059043836821613e-10,
+            7.647163731819816e-13, -2.8114572543455206e-15, 8.22063524662433e-18, -1.9572941063391263e-20};
+        return c[k];
+    }
+};
 // Taylor coefficients, in s = t^2, of (1 - (t/2) cot(t/2)) / t^2 = sum |B_{2k+2}| / (2k + 2)! s^k.
-constexpr double series_one_minus_half_cot_over_t2[15] = {
-    1.0 / 12.0,           1.0 / 720.0,           1.0 / 30240.0,         8.267195767195768e-07, 2.08767569878681e-08,
-    5.284190138687493e-10, 1.3382536530684679e-11, 3.3896802963225827e-13, 8.586062056277845e-15, 2.174868698558062e-16,
-    5.5090028283602295e-18, 1.3954464685812522e-19, 3.534707039629467e-21, 8.953517427037546e-23, 2.267952452337683e-24};
+struct series_one_minus_half_cot_over_t2 {
+    static constexpr std::size_t size = 15;
+    XFORM_HD static constexpr double at(std::size_t k) noexcept {
+        constexpr double c[15] = {
+            1.0 / 12.0, 1.0 / 720.0, 1.0 / 30240.0, 8.267195767195768e-07, 2.08767569878681e-08, 5.284190138687493e-10,
+            1.3382536530684679e-11, 3.3896802963225827e-13, 8.586062056277845e-15, 2.174868698558062e-16,
+            5.5090028283602295e-18, 1.3954464685812522e-19, 3.534707039629467e-21, 8.953517427037546e-23,
+            2.267952452337683e-24};
+        return c[k];
+    }
+};
 
 // The number of series terms that reach eps / 20 of the value at each series' threshold.
 template <class T>
-constexpr std::size_t series_terms(std::size_t float_terms, std::size_t double_terms) noexcept {
+XFORM_HD constexpr std::size_t series_terms(std::size_t float_terms, std::size_t double_terms) noexcept {
     return sizeof(T) == sizeof(float) ? float_terms : double_terms;
 }
 
@@ -85,7 +103,7 @@ template <class T>
 XFORM_HD inline T t_minus_sin_over_t(T t) noexcept {
     if (t < T(1.5)) {
         const T s = t * t;
-        return s * horner<series_terms<T>(6, 10)>(series_t_minus_sin_over_t3, s);
+        return s * horner<series_terms<T>(6, 10)>(series_t_minus_sin_over_t3{}, s);
     }
     return (t - std::sin(t)) / t;
 }
@@ -150,7 +168,7 @@ XFORM_HD inline T so3_inverse_jacobian_coefficient(const axis_angle_sc<T>& e) no
     const T t = e.theta;
     if (t < T(1.7)) {
         const T s = t * t;
-        return s * horner<series_terms<T>(8, 15)>(series_one_minus_half_cot_over_t2, s);
+        return s * horner<series_terms<T>(8, 15)>(series_one_minus_half_cot_over_t2{}, s);
     }
     return T(1) - T(0.5) * t * e.ch / e.sh;
 }

@@ -176,17 +176,29 @@ inline constexpr int rotation_spline_max_iterations = 256;
 namespace detail {
 
 // Taylor coefficients, in s = t^2, of (2 (1 - cos t) - t sin t) / t^4 = sum (-1)^k (2k + 2) / (2k + 4)! s^k.
-constexpr double series_spline_g1[16] = {
-    0.08333333333333333,     -0.005555555555555556,   0.00014880952380952382, -2.204585537918871e-06,
-    2.08767569878681e-08,    -1.376489471727567e-10,  6.691268265342339e-13,  -2.499073114973796e-15,
-    7.398571721961897e-18,   -1.7793582784901146e-20, 3.54582265641146e-23,   -5.951031031739514e-26,
-    8.527712016381578e-29,   -1.0555965360684537e-31, 1.140117226456423e-34,  -1.0838904113667718e-37};
+struct series_spline_g1 {
+    static constexpr std::size_t size = 16;
+    XFORM_HD static constexpr double at(std::size_t k) noexcept {
+        constexpr double c[16] = {
+            0.08333333333333333, -0.005555555555555556, 0.00014880952380952382, -2.204585537918871e-06,
+            2.08767569878681e-08, -1.376489471727567e-10, 6.691268265342339e-13, -2.499073114973796e-15,
+            7.398571721961897e-18, -1.7793582784901146e-20, 3.54582265641146e-23, -5.951031031739514e-26,
+            8.527712016381578e-29, -1.0555965360684537e-31, 1.140117226456423e-34, -1.0838904113667718e-37};
+        return c[k];
+    }
+};
 // Taylor coefficients, in s = t^2, of (3 sin t - t cos t - 2 t) / t^5 = sum (-1)^(k+1) (2k + 2) / (2k + 5)! s^k.
-constexpr double series_spline_g2[16] = {
-    -0.016666666666666666,   0.0007936507936507937,   -1.6534391534391536e-05, 2.0041686708353376e-07,
-    -1.6059043836821615e-09, 9.17659647818378e-12,    -3.936040156083729e-14,  1.3153016394598927e-16,
-    -3.523129391410427e-19,  7.736340341261368e-22,   -1.4183290625645841e-24, 2.204085567310931e-27,
-    -2.9405903504764064e-30, 3.4051501163498504e-33,  -3.4549006862315854e-36, 3.096829746762205e-39};
+struct series_spline_g2 {
+    static constexpr std::size_t size = 16;
+    XFORM_HD static constexpr double at(std::size_t k) noexcept {
+        constexpr double c[16] = {
+            -0.016666666666666666, 0.0007936507936507937, -1.6534391534391536e-05, 2.0041686708353376e-07,
+            -1.6059043836821615e-09, 9.17659647818378e-12, -3.936040156083729e-14, 1.3153016394598927e-16,
+            -3.523129391410427e-19, 7.736340341261368e-22, -1.4183290625645841e-24, 2.204085567310931e-27,
+            -2.9405903504764064e-30, 3.4051501163498504e-33, -3.4549006862315854e-36, 3.096829746762205e-39};
+        return c[k];
+    }
+};
 
 // The coefficients of the quadratic term of the angular acceleration of q exp(r(t)),
 // (d/dt J_r(r)) r' with r = t n (unit n): (n . v) (g1 (n x v) + g2 n x (n x v)) + g3 v x (n x v) for
@@ -206,17 +218,17 @@ XFORM_HD inline spline_quadratic_coefficients<T> spline_quadratic(const axis_ang
     const T sin_t = T(2) * e.sh * e.ch;
     const T cos_t = (e.ch - e.sh) * (e.ch + e.sh);
     if (t < T(2.5)) {
-        g.g1 = s * horner<series_terms<T>(8, 13)>(series_spline_g1, s);
+        g.g1 = s * horner<series_terms<T>(8, 13)>(series_spline_g1{}, s);
     } else {
         g.g1 = (T(4) * e.sh * e.sh - t * sin_t) / s;
     }
     if (t < T(3)) {
-        g.g2 = t * s * horner<series_terms<T>(9, 15)>(series_spline_g2, s);
+        g.g2 = t * s * horner<series_terms<T>(9, 15)>(series_spline_g2{}, s);
     } else {
         g.g2 = ((T(3) * sin_t - t * cos_t) - T(2) * t) / s;
     }
     if (t < T(1.5)) {
-        g.g3 = t * horner<series_terms<T>(6, 10)>(series_t_minus_sin_over_t3, s);
+        g.g3 = t * horner<series_terms<T>(6, 10)>(series_t_minus_sin_over_t3{}, s);
     } else {
         g.g3 = (t - sin_t) / s;
     }
@@ -341,7 +353,7 @@ template <class T>
     for (std::size_t i = 0; i + 1 < n; ++i)
         if (!(times[i + 1] > times[i])) return spline_status::times_not_increasing;
     for (std::size_t i = 0; i + 1 < n; ++i)
-        if (!(times[i + 1] - times[i] < std::numeric_limits<T>::infinity())) return spline_status::not_finite;
+        if (!(times[i + 1] - times[i] < detail::limits<T>::infinity())) return spline_status::not_finite;
     for (std::size_t i = 0; i < n; ++i)
         if (keys[i] == quat<T>::zero()) return spline_status::zero_key;
 
@@ -404,8 +416,8 @@ template <class T>
     // relative (16 eps at lambda = 1), and gives up when a step is not 0.7 times the one before;
     // lambda's increment starts at 1 (plain Newton), doubles after a stage that converges and is
     // quartered after one that does not.
-    const T eps = std::numeric_limits<T>::epsilon();
-    const T inf = std::numeric_limits<T>::infinity();
+    const T eps = detail::limits<T>::epsilon();
+    const T inf = detail::limits<T>::infinity();
     T scale = T(0);
     detail::spline_newton_step(s, n, T(0));
     static_cast<void>(detail::spline_apply_step(s, n, scale));
@@ -506,7 +518,7 @@ template <class T>
 [[nodiscard]] XFORM_HD inline rotation_spline_sample<T> evaluate(const rotation_spline_segment<T>* segs, std::size_t count,
                                                                  type_identity_t<T> t) noexcept {
     if (count == 0 || t != t) {
-        const T nan = std::numeric_limits<T>::quiet_NaN();
+        const T nan = detail::limits<T>::quiet_NaN();
         return {quat<T>(vec3<T>(nan), nan), vec3<T>(nan), vec3<T>(nan)};
     }
     const rotation_spline_segment<T>& first = segs[0];

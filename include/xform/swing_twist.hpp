@@ -50,7 +50,7 @@ namespace detail {
 
 template <class T>
 XFORM_HD constexpr quat<T> swing_twist_nan_quat() noexcept {
-    const T n = std::numeric_limits<T>::quiet_NaN();
+    const T n = detail::limits<T>::quiet_NaN();
     return quat<T>(vec3<T>(n), n);
 }
 
@@ -116,7 +116,7 @@ template <class T>
 template <class T>
 [[nodiscard]] XFORM_HD inline T twist_angle(const quat<T>& q, const vec3<T>& unit_axis) noexcept {
     const T a = dot(q.vec(), unit_axis);
-    if (!std::isfinite(a) || !std::isfinite(q.w)) return std::numeric_limits<T>::quiet_NaN();
+    if (!std::isfinite(a) || !std::isfinite(q.w)) return detail::limits<T>::quiet_NaN();
     const detail::twist_pair<T> p = detail::swing_twist_pair(a, q.w);
     return T(2) * std::atan2(p.s, p.c);
 }

@@ -105,7 +105,7 @@ template <class T>
 [[nodiscard]] XFORM_HD inline trs_result<T> to_trs(const mat4<T>& m, reflection_policy policy = reflection_policy::negate_z,
                                                    type_identity_t<T> tol_eps = 16) noexcept {
     const decomposition<T> d = decompose(m, policy, tol_eps);
-    const T tol = tol_eps * std::numeric_limits<T>::epsilon();
+    const T tol = tol_eps * detail::limits<T>::epsilon();
     trs_result<T> r;
     r.value = trs<T>{d.translation, d.rotation, d.scale};
     r.status = d.status;
@@ -154,7 +154,7 @@ template <class T>
     const vec3<T> inv_s = cwise_div(vec3<T>(T(1)), a.scale);
     const quat<T> c = conjugate(a.rotation);
     // S' = R S^-1 R^T = R'^T S^-1 R' with R' = R^T.
-    const std::optional<vec3<T>> d = detail::conjugated_diagonal(to_mat3(c), inv_s, tol_eps * std::numeric_limits<T>::epsilon());
+    const std::optional<vec3<T>> d = detail::conjugated_diagonal(to_mat3(c), inv_s, tol_eps * detail::limits<T>::epsilon());
     if (!d) return std::nullopt;
     return trs<T>{-cwise_mul(inv_s, rotate(c, a.translation)), c, *d};
 }
@@ -180,7 +180,7 @@ template <class T>
 [[nodiscard]] XFORM_HD inline trs_compose_result<T> compose_approx(const trs<T>& a, const trs<T>& b,
                                                                   type_identity_t<T> tol_eps = 16) noexcept {
     const std::optional<vec3<T>> d =
-        detail::conjugated_diagonal(to_mat3(b.rotation), a.scale, tol_eps * std::numeric_limits<T>::epsilon());
+        detail::conjugated_diagonal(to_mat3(b.rotation), a.scale, tol_eps * detail::limits<T>::epsilon());
     if (d) {
         return {trs<T>{a.translation + rotate(a.rotation, cwise_mul(a.scale, b.translation)), a.rotation * b.rotation,
                        cwise_mul(*d, b.scale)},

@@ -13,6 +13,7 @@
 #include <limits>
 
 #include "config.hpp"
+#include "detail/limits.hpp"
 
 XFORM_NAMESPACE_BEGIN
 
@@ -305,8 +306,8 @@ namespace detail {
 // True when a squared norm d can be used directly: neither underflowed nor overflowed.
 template <class T>
 XFORM_HD constexpr bool sq_norm_safe(T d) noexcept {
-    return d >= std::numeric_limits<T>::min() * T(1) / std::numeric_limits<T>::epsilon() &&
-           d <= std::numeric_limits<T>::max() * std::numeric_limits<T>::epsilon();
+    return d >= detail::limits<T>::min() * T(1) / detail::limits<T>::epsilon() &&
+           d <= detail::limits<T>::max() * detail::limits<T>::epsilon();
 }
 } // namespace detail
 
@@ -316,7 +317,7 @@ template <class V>
 XFORM_HD XFORM_COLD typename V::value_type length_rescaled(const V& v) noexcept {
     using T = typename V::value_type;
     const T m = max_abs(v);
-    if (!(m > T(0)) || m > std::numeric_limits<T>::max()) return m;  // zero, NaN or inf
+    if (!(m > T(0)) || m > detail::limits<T>::max()) return m;  // zero, NaN or inf
     const V s = v / m;
     return m * std::sqrt(dot(s, s));
 }
@@ -361,7 +362,7 @@ namespace detail {
 template <class V>
 XFORM_HD inline V scaled_to_length(const V& v, typename V::value_type n, typename V::value_type len) noexcept {
     const typename V::value_type k = len / n;
-    return k <= std::numeric_limits<typename V::value_type>::max() ? v * k : normalize(v) * len;
+    return k <= detail::limits<typename V::value_type>::max() ? v * k : normalize(v) * len;
 }
 } // namespace detail
 
@@ -398,7 +399,7 @@ XFORM_HD constexpr typename V::value_type max_finite_abs(const V& v) noexcept {
     T m = T(0);
     for (int i = 0; i < V::size; ++i) {
         const T x = abs(v[i]);
-        if (x <= std::numeric_limits<T>::max() && x > m) m = x;
+        if (x <= detail::limits<T>::max() && x > m) m = x;
     }
     return m;
 }
@@ -412,7 +413,7 @@ template <class V, std::enable_if_t<is_vec_v<V>, int> = 0>
 [[nodiscard]] XFORM_HD XFORM_INLINE constexpr bool approx_equal(const V& a, const V& b, typename V::value_type tol_eps = 4) noexcept {
     using T = typename V::value_type;
     const T scale = detail::max_nan(T(1), detail::max_nan(detail::max_finite_abs(a), detail::max_finite_abs(b)));
-    return detail::max_abs_diff(a, b) <= tol_eps * std::numeric_limits<T>::epsilon() * scale;
+    return detail::max_abs_diff(a, b) <= tol_eps * detail::limits<T>::epsilon() * scale;
 }
 
 /// Scalar approximate equality, the same rule: |a - b| <= tol_eps * eps * max(1, |a|, |b|)
