@@ -16,10 +16,11 @@
 //     std::format("{:.2f}", xform::vec3f{1, 2.5f, -3})    // "(1.00, 2.50, -3.00)"
 //     std::format("{:.3}", xform::quatf())                // "quat(x=0, y=0, z=0, w=1)"
 //
-// An empty spec formats each component as `{:g}` (six significant digits), so `std::format("{}", x)`
-// is exactly what `os << x` prints on a stream in its default state (precision 6, no flags);
-// a stream with another precision or flags prints differently, as `{:.Ng}` or `{:f}` would.
-// (The standard `{}` for a bare float is the shortest round-trip form instead: "0.3333333".)
+// An empty spec formats each component as `{:g}` (six significant digits), so
+// `std::format("{}", x)` is exactly what `os << x` prints on a stream in its default state
+// (precision 6, no flags); a stream with another precision or flags prints what `{:.Ng}` or `{:f}`
+// would. (The standard `{}` of a bare float is the shortest round-trip form instead:
+// std::format("{}", 1.0f / 3) is "0.33333334", xform's vec2f{1.0f / 3, 0} gives "(0.333333, 0)".)
 // Both char and wchar_t format strings are supported.
 #ifndef XFORM_FORMAT_HPP
 #define XFORM_FORMAT_HPP

@@ -96,6 +96,8 @@ int main() {
     expect_eq(std::format("{:.2f}", vec3f{1, 2.5f, -3}), "(1.00, 2.50, -3.00)", "{:.2f} vec3f");
     expect_eq(std::format("{:.3f}", quatf::from_wxyz(0.5f, 0.5f, -0.5f, 0.5f)),
               "quat(x=0.500, y=-0.500, z=0.500, w=0.500)", "{:.3f} quatf");
+    expect_eq(std::format("{:.3}", quatf()), "quat(x=0, y=0, z=0, w=1)", "{:.3} quatf");
+    expect_eq(std::format("{}", vec2f{1.0f / 3, 0}), "(0.333333, 0)", "{} vec2f third");
     expect_eq(std::format("{:.1f}", mat3d()), "[1.0, 0.0, 0.0; 0.0, 1.0, 0.0; 0.0, 0.0, 1.0]", "{:.1f} mat3d");
     expect_eq(std::format("{:6.2f}", vec2f{1, -2}), "(  1.00,  -2.00)", "{:6.2f} width per component");
     expect_eq(std::format("{:*<5}", vec2d{1, 2}), "(1****, 2****)", "{:*<5} fill and align");
