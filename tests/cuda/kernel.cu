@@ -45,6 +45,10 @@ __device__ T exercise(T a, T b, T c) {
     s += transform_point(sclerp(dq, dq, T(0.5)), v).x;
     s += transform_box(m, aabb<T>::from_lo_hi(-v, v)).hi.x;
     s += sum(perspective(radians<T>(T(1)), T(1.5), T(0.1), T(100)));
+    vec3<T> pts[2] = {v, -v};
+    transform_points(m, pts, pts, 2);  // the batch kernels run per thread too
+    rotate_vectors(q, pts, pts, 2);
+    s += pts[0].x + pts[1].y;
     return s;
 }
 
