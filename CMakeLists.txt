@@ -20,6 +20,7 @@ option(XFORM_INSTALL "Generate the install target, the find_package(xform CONFIG
 option(XFORM_TEST_PACKAGING
     "With XFORM_BUILD_TESTS: add the ctest cases (label packaging) that install xform and build consumer projects"
     ${XFORM_IS_TOP_LEVEL})
+option(XFORM_BUILD_FUZZERS "Build the libFuzzer harnesses (Clang only)" OFF)
 
 include(GNUInstallDirs)
 
@@ -52,6 +53,9 @@ if(XFORM_BUILD_BENCHMARKS)
 endif()
 if(XFORM_BUILD_EXAMPLES)
     add_subdirectory(examples)
+endif()
+if(XFORM_BUILD_FUZZERS)
+    add_subdirectory(fuzz)
 endif()
 
 # The API reference: a docs target when Doxygen is found (cmake/xformDocs.cmake).
