@@ -9,6 +9,7 @@
 #define XFORM_MAT_HPP
 
 #include "vec.hpp"
+#include "detail/simd_mat4.hpp"
 
 XFORM_NAMESPACE_BEGIN
 
@@ -222,9 +223,38 @@ template <class T>
 [[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec3<T> operator*(const mat3<T>& m, const vec3<T>& v) noexcept {
     return m[0] * v.x + m[1] * v.y + m[2] * v.z;
 }
+namespace detail {
+// The scalar references of the mat4 products, always compiled (the SIMD kernels of
+// detail/simd_mat4.hpp compute the same sums in the same order; tests/test_simd.cpp compares them).
+template <class T>
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec4<T> mul_scalar(const mat4<T>& m, const vec4<T>& v) noexcept {
+    return m[0] * v.x + m[1] * v.y + m[2] * v.z + m[3] * v.w;
+}
+template <class T>
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat4<T> mul_scalar(const mat4<T>& a, const mat4<T>& b) noexcept {
+    return {mul_scalar(a, b[0]), mul_scalar(a, b[1]), mul_scalar(a, b[2]), mul_scalar(a, b[3])};
+}
+#if XFORM_SIMD_X86
+[[nodiscard]] XFORM_INLINE vec4<float> mul_simd(const mat4<float>& m, const vec4<float>& v) noexcept {
+    vec4<float> r(uninit);
+    simd::mat4_mul_vec4(m.data(), v.data(), r.data());
+    return r;
+}
+[[nodiscard]] XFORM_INLINE mat4<float> mul_simd(const mat4<float>& a, const mat4<float>& b) noexcept {
+    mat4<float> r(uninit);
+    simd::mat4_mul(a.data(), b.data(), r.data());
+    return r;
+}
+#endif
+} // namespace detail
+
 template <class T>
 [[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec4<T> operator*(const mat4<T>& m, const vec4<T>& v) noexcept {
-    return m[0] * v.x + m[1] * v.y + m[2] * v.z + m[3] * v.w;
+#if XFORM_SIMD_X86
+    if constexpr (std::is_same_v<T, float>)
+        if (!XFORM_IS_CONSTANT_EVALUATED()) return detail::mul_simd(m, v);
+#endif
+    return detail::mul_scalar(m, v);
 }
 
 /// Matrix product; `a * b` applies b first.
@@ -234,7 +264,11 @@ template <class T>
 [[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat3<T> operator*(const mat3<T>& a, const mat3<T>& b) noexcept { return {a * b[0], a * b[1], a * b[2]}; }
 template <class T>
 [[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat4<T> operator*(const mat4<T>& a, const mat4<T>& b) noexcept {
-    return {a * b[0], a * b[1], a * b[2], a * b[3]};
+#if XFORM_SIMD_X86
+    if constexpr (std::is_same_v<T, float>)
+        if (!XFORM_IS_CONSTANT_EVALUATED()) return detail::mul_simd(a, b);
+#endif
+    return detail::mul_scalar(a, b);
 }
 template <class T>
 XFORM_HD constexpr mat2<T>& operator*=(mat2<T>& a, const mat2<T>& b) noexcept { return a = a * b; }

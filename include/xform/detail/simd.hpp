@@ -1,0 +1,44 @@
+// xform: internals. The x86 SIMD helpers shared by the kernels of detail/simd_*.hpp.
+//
+// Included only where XFORM_SIMD_X86 (config.hpp) is 1: SSE2 and later (the level decides which
+// of the 128, 256 and 512-bit kernels compile). Nothing here is public API; the public functions
+// keep the scalar code as the reference, always compiled, and call a kernel only for float, only
+// at run time (XFORM_IS_CONSTANT_EVALUATED()), so constexpr evaluation and double never see it.
+#ifndef XFORM_DETAIL_SIMD_HPP
+#define XFORM_DETAIL_SIMD_HPP
+
+#include "../config.hpp"
+
+#if XFORM_SIMD_X86
+#include <immintrin.h>
+
+XFORM_NAMESPACE_BEGIN
+namespace detail {
+namespace simd {
+
+/// a * b + c: one fused multiply-add where the target has FMA, else a product and a sum (two
+/// roundings), the same as the scalar reference compiled for that target.
+XFORM_INLINE __m128 madd(__m128 a, __m128 b, __m128 c) noexcept {
+#if defined(__FMA__)
+    return _mm_fmadd_ps(a, b, c);
+#else
+    return _mm_add_ps(_mm_mul_ps(a, b), c);
+#endif
+}
+
+/// Flips the sign of the lanes whose mask lane is -0.0f (exactly, as scalar negation does).
+XFORM_INLINE __m128 flip_sign(__m128 v, __m128 mask) noexcept { return _mm_xor_ps(v, mask); }
+
+#if XFORM_SIMD_LEVEL >= 3
+XFORM_INLINE __m256 madd(__m256 a, __m256 b, __m256 c) noexcept { return _mm256_fmadd_ps(a, b, c); }
+#endif
+#if XFORM_SIMD_LEVEL >= 4
+XFORM_INLINE __m512 madd(__m512 a, __m512 b, __m512 c) noexcept { return _mm512_fmadd_ps(a, b, c); }
+#endif
+
+} // namespace simd
+} // namespace detail
+XFORM_NAMESPACE_END
+
+#endif // XFORM_SIMD_X86
+#endif // XFORM_DETAIL_SIMD_HPP

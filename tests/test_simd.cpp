@@ -1,0 +1,260 @@
+// The x86 SIMD kernels (include/xform/detail/simd*.hpp) against the scalar reference paths they
+// replace at run time (detail::mul_scalar in mat.hpp),
+// called directly, and against long double references: seeded random inputs, then edge inputs
+// (zeros, NaN, infinity, subnormals). Built at every level: where the level
+// is scalar (XFORM_NO_SIMD, no SSE2) only the level name and the scalar paths are checked.
+//
+// Bitwise: the product kernels compute the scalar reference's sums in the same order, one
+// product then fused multiply-adds where the target has FMA. Where no fusion is possible
+// (xt::kMayFuse false: SSE2, SSE4) they must be bitwise equal; where it is, the scalar path may
+// be contracted otherwise (Clang contracts only within one expression) and the bound is stated in
+// eps of the summed magnitudes (XT_EXPECT_EQ_UP_TO_FMA). GCC 12 at -O2 with FMA contracts the
+// scalar path exactly as the kernels fuse: there the count of differing results is 0 (printed).
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <string>
+
+#include <xform/mat.hpp>
+
+#include "ref4.hpp"
+#include "xform_test.hpp"
+
+namespace {
+
+using m4 = xform::mat4f;
+using v4 = xform::vec4f;
+using ld = long double;
+
+constexpr float kNan = std::numeric_limits<float>::quiet_NaN();
+constexpr float kInf = std::numeric_limits<float>::infinity();
+constexpr float kSub = std::numeric_limits<float>::denorm_min() * 1000;  // a subnormal
+
+// The level the macros of config.hpp should select, spelled out independently.
+const char* expected_level() {
+#if defined(XFORM_NO_SIMD) || defined(__CUDACC__)
+    return "scalar";
+#elif defined(__AVX512F__) && defined(__AVX512VL__) && defined(__FMA__)
+    return "avx512";
+#elif defined(__AVX2__) && defined(__FMA__)
+    return "avx2";
+#elif defined(__SSE4_1__)
+    return "sse4";
+#elif defined(__SSE2__) || defined(_M_X64)
+    return "sse2";
+#elif defined(__ARM_NEON)
+    return "neon";
+#else
+    return "scalar";
+#endif
+}
+
+m4 random_m4(xt::rng& r, ld lo = -1, ld hi = 1) {
+    m4 m(xform::uninit);
+    for (int k = 0; k < 16; ++k) m.data()[k] = static_cast<float>(r.uniform(lo, hi));
+    return m;
+}
+v4 random_v4(xt::rng& r) {
+    return {static_cast<float>(r.uniform(-1, 1)), static_cast<float>(r.uniform(-1, 1)), static_cast<float>(r.uniform(-1, 1)),
+            static_cast<float>(r.uniform(-1, 1))};
+}
+
+bool same_bits(const float* a, const float* b, int n) { return std::memcmp(a, b, sizeof(float) * static_cast<std::size_t>(n)) == 0; }
+
+#if XFORM_SIMD_X86
+// Per component: the magnitudes summed in (a * b)[j][i], sum_k |a[k][i] b[j][k]|.
+m4 product_scale(const m4& a, const m4& b) {
+    m4 s(xform::uninit);
+    for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i) {
+            ld t = 0;
+            for (int k = 0; k < 4; ++k) t += std::fabs(static_cast<ld>(a[k][i]) * static_cast<ld>(b[j][k]));
+            s[j][i] = static_cast<float>(t);
+        }
+    return s;
+}
+v4 product_scale(const m4& a, const v4& v) {
+    v4 s;
+    for (int i = 0; i < 4; ++i) {
+        ld t = 0;
+        for (int k = 0; k < 4; ++k) t += std::fabs(static_cast<ld>(a[k][i]) * static_cast<ld>(v[k]));
+        s[i] = static_cast<float>(t);
+    }
+    return s;
+}
+
+// Edge comparison of a kernel's result with the scalar path's, component by component: both NaN,
+// or equal (infinities included), or, where fusion is possible, within bound_eps eps of the
+// summed magnitude plus a few subnormal steps (a subnormal result is rounded absolutely).
+::testing::AssertionResult edge_match(const float* simd, const float* scalar, const float* scale, int n, ld bound_eps) {
+    for (int i = 0; i < n; ++i) {
+        const float s = simd[i], r = scalar[i];
+        if (std::isnan(s) && std::isnan(r)) continue;
+        if (s == r) continue;
+        const ld tol = static_cast<ld>(scale[i]) * bound_eps * xt::eps<float>() + 8 * static_cast<ld>(std::numeric_limits<float>::denorm_min());
+        if (xt::kMayFuse && std::isfinite(s) && std::isfinite(r) && std::fabs(static_cast<ld>(s) - static_cast<ld>(r)) <= tol) continue;
+        return ::testing::AssertionFailure() << "component " << i << ": simd " << s << ", scalar " << r;
+    }
+    return ::testing::AssertionSuccess();
+}
+
+// Matrices with special entries: every entry in turn NaN, +inf, -inf, 0, subnormal, in a random
+// matrix; and the all-zero, all-subnormal and identity matrices.
+template <class F>
+void for_each_edge_matrix(xt::rng& r, F&& f) {
+    const float specials[] = {kNan, kInf, -kInf, 0.0f, -0.0f, kSub, -kSub};
+    for (float sp : specials)
+        for (int k = 0; k < 16; ++k) {
+            m4 m = random_m4(r);
+            m.data()[k] = sp;
+            f(m);
+        }
+    m4 sub(xform::uninit);
+    for (int k = 0; k < 16; ++k) sub.data()[k] = (k % 2 ? -1.0f : 1.0f) * kSub;
+    f(m4::zero());
+    f(sub);
+    f(m4::identity());
+}
+
+#endif // XFORM_SIMD_X86
+
+} // namespace
+
+TEST(Simd, LevelNameIsTheOneTheTargetMacrosSelect) {
+    EXPECT_EQ(std::string(xform::simd_level_name), std::string(expected_level()));
+    std::printf("[measured] simd level: %s (XFORM_SIMD_LEVEL %d, x86 kernels %s)\n", xform::simd_level_name, XFORM_SIMD_LEVEL,
+                XFORM_SIMD_X86 ? "on" : "off");
+#if defined(XFORM_NO_SIMD)
+    EXPECT_EQ(XFORM_SIMD_LEVEL, 0);
+    EXPECT_EQ(XFORM_SIMD_X86, 0);
+#endif
+}
+
+// Constant evaluation takes the scalar path (the public functions stay constexpr at every level).
+TEST(Simd, ConstantEvaluationUsesTheScalarPath) {
+    constexpr m4 a = m4::from_rows({1, 2, 0, 1}, {0, 1, 0, 2}, {0, 0, 2, 3}, {0, 0, 0, 1});
+    constexpr m4 b = m4::diagonal({2, 4, 8, 1});
+    constexpr m4 p = a * b;
+    static_assert(p[1].x == 8.0f && p[2].z == 16.0f && p[3].w == 1.0f, "constexpr mat4 product");
+    constexpr v4 v = a * v4(1, 1, 1, 1);
+    static_assert(v.x == 4.0f && v.y == 3.0f && v.z == 5.0f && v.w == 1.0f, "constexpr mat4 * vec4");
+    EXPECT_EQ(p, xform::detail::mul_scalar(a, b));
+}
+
+#if !XFORM_SIMD_X86
+
+// Without x86 kernels the public functions are the scalar paths, bit for bit.
+TEST(Simd, PublicFunctionsAreTheScalarPathsWithoutKernels) {
+    xt::rng r(1);
+    for (int i = 0; i < 100; ++i) {
+        const m4 a = random_m4(r), b = random_m4(r);
+        const v4 v = random_v4(r);
+        const m4 p = a * b, ps = xform::detail::mul_scalar(a, b);
+        const v4 q = a * v, qs = xform::detail::mul_scalar(a, v);
+        EXPECT_TRUE(same_bits(p.data(), ps.data(), 16));
+        EXPECT_TRUE(same_bits(q.data(), qs.data(), 4));
+    }
+}
+
+#else
+
+// The public functions take the kernels at run time.
+TEST(Simd, PublicFunctionsCallTheKernelsAtRunTime) {
+    xt::rng r(1);
+    for (int i = 0; i < 100; ++i) {
+        const m4 a = random_m4(r), b = random_m4(r);
+        const v4 v = random_v4(r);
+        const m4 p = a * b, ps = xform::detail::mul_simd(a, b);
+        const v4 q = a * v, qs = xform::detail::mul_simd(a, v);
+        EXPECT_TRUE(same_bits(p.data(), ps.data(), 16));
+        EXPECT_TRUE(same_bits(q.data(), qs.data(), 4));
+    }
+}
+
+// The product is within 2 eps of sum_k |a_ik b_kj| of the exact one (4 terms: 3 roundings after
+// an exact or once-rounded product, 1/2 + 3/2 eps), and equal to the scalar reference up to FMA.
+TEST(Simd, Mat4ProductMatchesTheScalarReference) {
+    SCOPED_TRACE(xt::seed_trace());
+    xt::rng r(2);
+    int differing = 0;
+    ld worst_ref = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const ld lo = i % 4 == 0 ? -1000 : -1, hi = -lo;
+        const m4 a = random_m4(r, lo, hi), b = random_m4(r, lo, hi);
+        const m4 s = xform::detail::mul_simd(a, b), ref = xform::detail::mul_scalar(a, b);
+        const m4 scale = product_scale(a, b);
+        XT_EXPECT_EQ_UP_TO_FMA(float, s, ref, scale, 4);
+        differing += same_bits(s.data(), ref.data(), 16) ? 0 : 1;
+        const xt::lmat4 exact = xt::to_lmatn(a) * xt::to_lmatn(b);
+        for (int j = 0; j < 4; ++j)
+            for (int k = 0; k < 4; ++k) {
+                const ld e = std::fabs(exact.at(k, j) - static_cast<ld>(s[j][k])) / (static_cast<ld>(scale[j][k]) * xt::eps<float>());
+                worst_ref = std::fmax(worst_ref, e);
+            }
+    }
+    std::printf("[measured] simd mat4 * mat4 (%s): %d of 20000 differ from the scalar path; worst %.3Lf eps of sum |a b|\n",
+                xform::simd_level_name, differing, worst_ref);
+    EXPECT_LE(worst_ref, 2.0L);
+    if (!xt::kMayFuse) {
+        EXPECT_EQ(differing, 0);
+    }
+}
+
+TEST(Simd, Mat4TimesVec4MatchesTheScalarReference) {
+    SCOPED_TRACE(xt::seed_trace());
+    xt::rng r(3);
+    int differing = 0;
+    ld worst_ref = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const m4 a = random_m4(r);
+        const v4 v = random_v4(r);
+        const v4 s = xform::detail::mul_simd(a, v), ref = xform::detail::mul_scalar(a, v);
+        const v4 scale = product_scale(a, v);
+        XT_EXPECT_EQ_UP_TO_FMA(float, s, ref, scale, 4);
+        differing += same_bits(s.data(), ref.data(), 4) ? 0 : 1;
+        for (int k = 0; k < 4; ++k) {
+            ld exact = 0;
+            for (int c = 0; c < 4; ++c) exact += static_cast<ld>(a[c][k]) * static_cast<ld>(v[c]);
+            worst_ref = std::fmax(worst_ref, std::fabs(exact - static_cast<ld>(s[k])) / (static_cast<ld>(scale[k]) * xt::eps<float>()));
+        }
+    }
+    std::printf("[measured] simd mat4 * vec4 (%s): %d of 20000 differ from the scalar path; worst %.3Lf eps of sum |a v|\n",
+                xform::simd_level_name, differing, worst_ref);
+    EXPECT_LE(worst_ref, 2.0L);
+    if (!xt::kMayFuse) {
+        EXPECT_EQ(differing, 0);
+    }
+}
+
+TEST(Simd, ProductsOfEdgeInputsMatchTheScalarReference) {
+    SCOPED_TRACE(xt::seed_trace());
+    xt::rng r(4);
+    int cases = 0;
+    for_each_edge_matrix(r, [&](const m4& e) {
+        const m4 o = random_m4(r);
+        for (int side = 0; side < 2; ++side) {
+            const m4& a = side ? o : e;
+            const m4& b = side ? e : o;
+            const m4 s = xform::detail::mul_simd(a, b), ref = xform::detail::mul_scalar(a, b);
+            const m4 scale = product_scale(a, b);
+            EXPECT_TRUE(edge_match(s.data(), ref.data(), scale.data(), 16, 4)) << "a " << a << "\nb " << b;
+        }
+        const v4 v = random_v4(r);
+        const v4 s = xform::detail::mul_simd(e, v), ref = xform::detail::mul_scalar(e, v);
+        const v4 scale = product_scale(e, v);
+        EXPECT_TRUE(edge_match(s.data(), ref.data(), scale.data(), 4, 4)) << e;
+        // the special values in the vector instead
+        for (int k = 0; k < 4; ++k) {
+            v4 w = random_v4(r);
+            w[k] = e.data()[k];
+            const v4 sw = xform::detail::mul_simd(o, w), rw = xform::detail::mul_scalar(o, w);
+            const v4 scw = product_scale(o, w);
+            EXPECT_TRUE(edge_match(sw.data(), rw.data(), scw.data(), 4, 4)) << w;
+        }
+        ++cases;
+    });
+    EXPECT_GT(cases, 100);
+}
+
+#endif // XFORM_SIMD_X86
