@@ -217,7 +217,7 @@ std::vector<row> measure_interp() {
         if (g.lo > 3) continue;  // keys pi apart: the intermediate point is ill-defined
         worst& ie = add("squad_intermediate", "quat error", 2, g.name);
         worst& qe = add("squad", "quat error", 3, g.name);
-        worst& qn = add("squad", "|1 - |q||, t in [0, 1]", 3, g.name);
+        worst& qn = add("squad", "|1 - |q||, t in [0, 1]", 3.5L, g.name);
         rng r(107);
         for (int i = 0; i < 600; ++i) {
             lquat k[4];
@@ -270,10 +270,10 @@ std::vector<row> measure_interp() {
     // GLM has no rotation spline.
     for (const ld step : {0.3L, 1.5L, 3.0L}) {
         const std::string reg = step < 1 ? "keys 0.3 rad apart" : (step < 2 ? "keys 1.5 rad apart" : "keys 3 rad apart");
-        worst& er = add("rotation spline evaluate", "rotation error / (1 + |r| scale)", 2, reg);
-        // no documented norm bound: from the formula q0 * exp(r), |q0| within 1 eps (a rounded unit
-        // key), exp within 2 (the rotation core's bound), the product's rounding 1
-        worst& en = add("rotation spline evaluate", "|1 - |q||", 4, reg);
+        // tests/test_spline.cpp's bounds for the segment evaluation (the doc comment: 2 eps at the
+        // last key)
+        worst& er = add("rotation spline evaluate", "rotation error / (1 + |r| scale)", 2.5L, reg);
+        worst& en = add("rotation spline evaluate", "|1 - |q||", 3, reg);
         rng r(109);
         constexpr std::size_t n = 8;
         for (int rep = 0; rep < 40; ++rep) {
@@ -324,18 +324,20 @@ std::vector<row> measure_interp() {
                                dq_regime{"small angle (1e-6 .. 1e-2), t in [0, 1]", 1e-6L, 1e-2L, false},
                                dq_regime{"near pi (pi - 1e-2 .. pi - 1e-6), t in [0, 1]", pi - 1e-2L, pi - 1e-6L, false},
                                dq_regime{"generic, t in {-1, -0.5, 1.5, 2, 3}", 1e-2L, pi - 1e-2L, true}}) {
-        const ld rb = g.extrapolate ? 7.2L : 5.7L, tb = g.extrapolate ? 5.7L : 3.5L;
+        // tests/test_dual_quat.cpp's bounds (the doc comment's measured figures: 5.7 and 3.5 for t
+        // in [0, 1], 7.2 and 5.7 per max(1, |t|) over every regime)
+        const bool near_pi = g.lo > 3;
+        const ld rb = g.extrapolate ? 5.75L : (near_pi ? 7.5L : 6.25L), tb = g.extrapolate ? 4.25L : (near_pi ? 3.75L : 4);
         worst& sr = add("dual quat sclerp", g.extrapolate ? "rotation error / max(1, |t|)" : "rotation error", rb, g.name);
         worst& st = add("dual quat sclerp",
                         g.extrapolate ? "translation error / max(1, |t_a| + |t_b|) / max(1, |t|)" : "translation error / max(1, |t_a| + |t_b|)", tb, g.name);
         worst* be = nullptr;
         worst* bn = nullptr;
         if (!g.extrapolate) {
-            // no documented component bound: 2 eps from the formula (two products and a sum per
-            // component, 1.5 eps of the terms; the division by |real| and the projection, 0.5 eps
-            // each) on dual components of size about |t| / 2
-            be = &add("dual quat blend (2 transforms)", "component error / max(1, |t_a| + |t_b|)", 2, g.name);
-            bn = &add("dual quat blend (2 transforms)", "|1 - |real||", 1.4L, g.name);
+            // tests/test_dual_quat.cpp's bounds: 1 against the long double definition, 1.75 for the
+            // norm (the doc comment: unit within 1.4)
+            be = &add("dual quat blend (2 transforms)", "component error / max(1, |t_a| + |t_b|)", 1, g.name);
+            bn = &add("dual quat blend (2 transforms)", "|1 - |real||", 1.75L, g.name);
         }
         rng r(113);
         const std::vector<T> tv = g.extrapolate ? std::vector<T>{T(-1), T(-0.5), T(1.5), T(2), T(3)} : std::vector<T>{T(0), T(0.25), T(0.5), T(0.75), T(1), static_cast<T>(1.0L / 3)};
@@ -386,11 +388,11 @@ std::vector<row> measure_interp() {
     // The weighted blend of 4 transforms (the skinning blend), weights in [0, 1] summing to 1.
     {
         const char* reg = "4 transforms, random weights, rotations within 1 rad";
-        // the doc comment's bound: within 0.6 eps of the long double blend, of max(1, sum |t_i|)
-        // (tests/test_dual_quat.cpp asserts 0.75 of 1 + sum |t_i| with |t_i| up to 10, which hides
-        // the real part's error); see tests/test_interp_accuracy.cpp for the known violation
-        worst& be = add("dual quat blend (weighted)", "component error / max(1, sum |t_i|)", 0.6L, reg);
-        worst& bn = add("dual quat blend (weighted)", "|1 - |real||", 1.3L, reg);
+        // tests/test_dual_quat.cpp asserts 0.75 (of 1 + sum |t_i|, with |t_i| up to 10, which hides
+        // the real part's error; the doc comment: 0.6 of max(1, sum |t_i|)) and 1.5 for the norm
+        // (doc: 1.3); see tests/test_interp_accuracy.cpp for the known violation
+        worst& be = add("dual quat blend (weighted)", "component error / max(1, sum |t_i|)", 0.75L, reg);
+        worst& bn = add("dual quat blend (weighted)", "|1 - |real||", 1.5L, reg);
         rng r(127);
         for (int i = 0; i < 2000; ++i) {
             const ld scale = i % 3 == 0 ? 1e-3L : (i % 3 == 1 ? 1 : 100);

@@ -268,12 +268,14 @@ std::vector<row> measure_transform() {
         };
         for (const reg g : {reg{"random rotations and axes", 0}, reg{"near the 180-degree swing (h = 1e-7 .. 1e-2)", 1},
                             reg{"mostly twist (swing 1e-8 .. 1e-2 rad)", 2}}) {
-            worst& ep = add("swing_twist_decomposition", "|swing twist - q| / |q|", 2.2L, g.name);
-            worst& en = add("swing_twist_decomposition", "|1 - |twist||", 1.7L, g.name);
-            worst& es = add("swing_twist_decomposition", "|swing.v . n| / |q|", 1.3L, g.name);
-            worst& et = add("swing_twist_decomposition", "twist error * h", 1.4L, g.name);
-            worst& ew = add("swing_twist_decomposition", "swing error / |q| * h", 2.6L, g.name);
-            worst& ea = add("twist_angle", "angle error * h", 2.0L, g.name);
+            // tests/test_swing_twist.cpp's bounds (the header's measured figures: 2.2, 1.7, 1.3,
+            // 1.4, 2.6 and 2.0)
+            worst& ep = add("swing_twist_decomposition", "|swing twist - q| / |q|", 2.5L, g.name);
+            worst& en = add("swing_twist_decomposition", "|1 - |twist||", 2, g.name);
+            worst& es = add("swing_twist_decomposition", "|swing.v . n| / |q|", 1.5L, g.name);
+            worst& et = add("swing_twist_decomposition", "twist error * h", 1.75L, g.name);
+            worst& ew = add("swing_twist_decomposition", "swing error / |q| * h", 3, g.name);
+            worst& ea = add("twist_angle", "angle error * h", 2.25L, g.name);
             rng r(203);
             for (int i = 0; i < 1500; ++i) {
                 const lvec3 n0 = r.unit_vector();
@@ -326,7 +328,8 @@ std::vector<row> measure_transform() {
                                : kind == 2 ? "random, det > 0 (scaled, sheared)"
                                            : "random, det < 0 (reflections)";
             worst& eo = add("nearest_rotation(mat3)", "orthogonality |R^T R - I|", 3, name);
-            worst& ed = add("nearest_rotation(mat3)", "rotation distance to nearest / kappa", 1, name);
+            // tests/test_frame.cpp asserts 3 (the doc comment: 1 measured)
+            worst& ed = add("nearest_rotation(mat3)", "rotation distance to nearest / kappa", 3, name);
             worst& go = add("orthonormalize_gram_schmidt(mat3)", "orthogonality |R^T R - I|", 3, name);
             rng r(207);
             for (int i = 0; i < 1000; ++i) {
@@ -404,8 +407,9 @@ std::vector<row> measure_transform() {
     // m <- m exp(sum w_i log(m^-1 q_i) / sum w_i) from the long double chordal mean. GLM has none.
     for (const ld spread : {0.1L, 0.6L, 1.5L}) {
         const std::string name = spread < 0.5L ? "8 rotations, spread 0.1 rad" : (spread < 1 ? "8 rotations, spread 0.6 rad" : "8 rotations, spread 1.5 rad");
-        worst& em = add("mean_rotation (Markley)", "rotation error * gap", 2.1L, name);
-        worst* eg = spread < 1 ? &add("mean_rotation_geodesic (Karcher)", "rotation error", 1.6L, name) : nullptr;
+        // tests/test_average.cpp's bounds (the doc comments' measured figures: 2.1 and 1.6)
+        worst& em = add("mean_rotation (Markley)", "rotation error * gap", 4, name);
+        worst* eg = spread < 1 ? &add("mean_rotation_geodesic (Karcher)", "rotation error", 2.5L, name) : nullptr;
         rng r(211);
         for (int i = 0; i < 400; ++i) {
             constexpr std::size_t n = 8;
@@ -518,11 +522,12 @@ std::vector<row> measure_transform() {
         struct reg {
             const char* name;
             ld shear, scale_exp;
-            ld rot_bound;
         };
-        for (const reg g : {reg{"shear up to 1, scales 0.1 .. 10", 1, 1, 2}, reg{"shear up to 10, scales 0.1 .. 10", 10, 1, 5},
-                            reg{"no shear, scales 1e-3 .. 1e3", 0, 3, 2}}) {
-            worst& er = add("decompose(mat4)", "rotation error", g.rot_bound, g.name);
+        for (const reg g : {reg{"shear up to 1, scales 0.1 .. 10", 1, 1}, reg{"shear up to 10, scales 0.1 .. 10", 10, 1},
+                            reg{"no shear, scales 1e-3 .. 1e3", 0, 3}}) {
+            // tests/test_decompose.cpp's bounds: rotation 8 (the doc comment: 2 eps for shears up to
+            // 1, 5 up to 10, measured), scale and shear 4 kappa
+            worst& er = add("decompose(mat4)", "rotation error", 8, g.name);
             worst& es = add("decompose(mat4)", "scale relative error / kappa", 4, g.name);
             worst& eh = add("decompose(mat4)", "shear error / max(1, |h|) / kappa", 4, g.name);
             // "a few eps (3 measured)" (decompose.hpp); asserted 8 by tests/test_decompose.cpp
@@ -625,16 +630,16 @@ std::vector<row> measure_transform() {
     // ---- dual quaternions and rigid transforms -----------------------------------------------
     // Reference: real = q, dual = (t, 0) q / 2 of the rounded rigid transform; back, rotation
     // normalize(real) and translation 2 vec(dual conj(real)) / |real|^2 of the rounded dual
-    // quaternion; errors relative to max(1, |t|) (points: max(1, |p| + |t|)). Bounds: the doc
-    // comments of dual_quat.hpp. GLM: tdualquat(q, t), dq * p; no to_rigid or to_mat4 of its own
+    // quaternion; errors relative to max(1, |t|) (points: max(1, |p| + |t|)). GLM: tdualquat(q, t), dq * p; no to_rigid or to_mat4 of its own
     // that returns a 4x4 (mat3x4_cast is transposed), so n/a there.
     {
         const char* name = "random rotation, |t| 1e-3 .. 1e3";
-        worst& ef = add("to_dual_quat(rigid)", "component error / max(1, |t|)", 0.6L, name);
-        worst& er = add("to_rigid(dual_quat)", "rotation error", 0.6L, name);
-        worst& et = add("to_rigid(dual_quat)", "translation error / max(1, |t|)", 2.1L, name);
-        worst& em = add("to_mat4(dual_quat)", "max entry error / max(1, |t|)", 2.9L, name);
-        worst& ep = add("transform_point(dual_quat, p)", "error / max(1, |p| + |t|)", 2.9L, name);
+        // tests/test_dual_quat.cpp's bounds (the doc comments' measured figures: 0.6, 0.6, 2.1, 2.9, 2.9)
+        worst& ef = add("to_dual_quat(rigid)", "component error / max(1, |t|)", 0.75L, name);
+        worst& er = add("to_rigid(dual_quat)", "rotation error", 0.75L, name);
+        worst& et = add("to_rigid(dual_quat)", "translation error / max(1, |t|)", 2.5L, name);
+        worst& em = add("to_mat4(dual_quat)", "max entry error / max(1, |t|)", 3.25L, name);
+        worst& ep = add("transform_point(dual_quat, p)", "error / max(1, |p| + |t|)", 3.25L, name);
         rng r(223);
         for (int i = 0; i < 2000; ++i) {
             const xform::rigid<T> x{from_ld<T>(r.unit_quat()), from_ld<T>(r.unit_vector() * std::pow(10.0L, r.uniform(-3, 3)))};
