@@ -141,14 +141,15 @@ int main(int argc, char** argv) {
           "relative to 1 + |c1| tau + |c2| tau^2 + |c3| tau^3 (the doc comment's scale); ScLERP, the screw\n"
           "a exp(t log(a^-1 b')) (SE(3) exp and log of tests/support/lie_reference.hpp), translations of 1e-3,\n"
           "1 and 100; the blends, normalize of the (weighted) sum with xform's normalize (the dual part made\n"
-          "orthogonal to the real one). The bound is the doc comment's figure where it gives one, else one\n"
-          "from the formula (nlerp, the two-transform blend's components; stated in the support header).\n"
+          "orthogonal to the real one). The bound is the one the function's own conformance test asserts (the\n"
+          "doc comments give measured figures, a little lower, named in the support header), else one from\n"
+          "the formula (nlerp; stated in the support header).\n"
           "GLM: `glm::slerp` (which flips too); `glm::mix` (which does not: against slerp_long's reference);\n"
           "`normalize(lerp(q0, q1', t))` for nlerp (t in [0, 1]: `glm::lerp` asserts it); `glm::intermediate`\n"
           "and `glm::squad` on the same sign-aligned inputs, up to sign; `normalize(lerp(a, b, t))` of\n"
           "gtx/dual_quaternion for the blend, whose normalize only divides by |real| (the dual part's\n"
           "component along real, which no point sees, is removed in long double before comparing); GLM has\n"
-          "no ScLERP and no rotation spline. A figure marked (over) exceeds its documented bound: its\n"
+          "no ScLERP and no rotation spline. A figure marked (over) exceeds its bound (a known violation): its\n"
           "assertion is disabled in the test file, which names the violation.\n"
           "\n";
     table(os, xt::acc::measure_interp<float>(), xt::acc::measure_interp<double>());
@@ -183,11 +184,12 @@ int main(int argc, char** argv) {
           "[R diag(s), t; 0 1], points t + R (s p) and normals R (n / s); GLM translate * mat4_cast * scale, that\n"
           "matrix times (p, 1), and transpose(inverse(mat3(M))) n. Dual quaternions: from a rigid transform\n"
           "against (q, (t, 0) q / 2), back against normalize(real) and 2 vec(dual conj(real)) / |real|^2 of the\n"
-          "rounded dual quaternion; GLM `tdualquat(q, t)` and `dq * p`. Bounds: the doc comments (frame.hpp,\n"
-          "swing_twist.hpp, average.hpp, decompose.hpp, dual_quat.hpp, ALGORITHMS.md's demanded bounds), the\n"
-          "conformance suite's where the doc says only \"a few\" (recompose) or \"about\" (inverses:\n"
-          "tests/test_inverse.cpp), else from the formula (rotation_axis, rigid_inverse, TRS; stated in the\n"
-          "support header).\n"
+          "rounded dual quaternion; GLM `tdualquat(q, t)` and `dq * p`. Bounds: those the function's own\n"
+          "conformance test asserts (tests/test_frame.cpp, test_swing_twist.cpp, test_average.cpp,\n"
+          "test_inverse.cpp, test_decompose.cpp, test_dual_quat.cpp; the doc comments give measured figures,\n"
+          "a little lower, named in the support header), ALGORITHMS.md's demanded bounds (rotation_between,\n"
+          "orthogonality), else from the formula (rotation_axis, affine and rigid inverses, TRS; stated in\n"
+          "the support header).\n"
           "\n";
     table(os, xt::acc::measure_transform<float>(), xt::acc::measure_transform<double>());
     const std::string text = os.str();
