@@ -13,6 +13,8 @@
 //      to_mat3s              out[i] = to_mat3(in[i])                 (rotation.hpp)
 //      to_quats              out[i] = to_quat(in[i])                 (rotation.hpp)
 //      multiply              out[i] = a[i] * b[i], or a * b[i]       (mat.hpp)
+//      euler_to_mat3s, euler_to_quats, quats_from_rotation_vectors, mat3s_from_rotation_vectors:
+//                            the scalar functions of euler.hpp and rotation.hpp (see below)
 //    bit for bit where the compiler cannot fuse multiply-adds, and within FMA contraction
 //    (a few eps of the sum of the absolute products) where it can: the two call sites may be
 //    contracted differently. So the accuracy, and the result on NaN, infinity and degenerate
@@ -27,6 +29,12 @@
 //  - The matrix or quaternion argument (m, q, the single a) is read once, before the loop, into
 //    locals: out must not overlap it either (out may alias nothing but its own input exactly).
 //  - No allocation, no exceptions, no preconditions checked: every function is noexcept.
+//  - Except the trigonometric kernels (float): euler_to_mat3s, euler_to_quats,
+//    quats_from_rotation_vectors and mat3s_from_rotation_vectors compute their sines and cosines
+//    with a vectorized polynomial (detail/sincos.hpp, at most 1.55 ulp) instead of std::sin and
+//    std::cos, so they agree with euler_to_mat3, euler_to_quat, quat_from_rotation_vector and
+//    mat3_from_rotation_vector within a few eps (stated at each), not bitwise; their double
+//    overloads are the scalar functions in a loop. Their out must not overlap in.
 //
 // C++20: each function has a std::span overload (declared where the library has std::span,
 // `__cpp_lib_span`) that returns false and writes nothing when an output span is shorter than
@@ -49,7 +57,13 @@
 #include <span>
 #endif
 
+#include <cmath>
+#include <cstdint>
+#include <type_traits>
+
 #include "affine.hpp"
+#include "detail/sincos.hpp"
+#include "euler.hpp"
 #include "mat.hpp"
 #include "quat.hpp"
 #include "rotation.hpp"
@@ -190,6 +204,263 @@ XFORM_HD inline void to_quats(const mat3<T>* in, quat<T>* out, std::size_t n) no
     for (std::size_t i = 0; i < n; ++i) out[i] = to_quat(in[i]);
 }
 
+// ---- Euler angles and rotation vectors (sine and cosine batched) --------------------------------
+
+namespace detail {
+/// Elements per block of the trigonometric batch kernels: a block's angles are copied to a local
+/// buffer, replaced there by their sines (their cosines into a second one) by sincos_inplace
+/// (detail/sincos.hpp, vectorized), then the matrices or quaternions built from them (6 KiB of
+/// stack for Euler angles).
+inline constexpr std::size_t batch_trig_block = 256;
+
+template <int N>
+using int_c = std::integral_constant<int, N>;
+
+// Calls fn(int_c<i>, int_c<j>, proper, intrinsic) with the order's relabelled frame as constants
+// (frame_of, euler.hpp), so each of the 24 orders gets a loop of its own with fixed indices and
+// signs. frame_of gives (i, j) one of the six ordered pairs of different axes.
+template <class F>
+XFORM_INLINE void euler_dispatch(const frame& f, F&& fn) noexcept {
+    auto by_kind = [&](auto i, auto j) XFORM_INLINE_LAMBDA {
+        if (f.proper) {
+            if (f.intrinsic) fn(i, j, std::true_type{}, std::true_type{});
+            else fn(i, j, std::true_type{}, std::false_type{});
+        } else {
+            if (f.intrinsic) fn(i, j, std::false_type{}, std::true_type{});
+            else fn(i, j, std::false_type{}, std::false_type{});
+        }
+    };
+    const int key = f.i * 3 + f.j;
+    switch (key) {
+    case 1: by_kind(int_c<0>{}, int_c<1>{}); break;
+    case 2: by_kind(int_c<0>{}, int_c<2>{}); break;
+    case 3: by_kind(int_c<1>{}, int_c<0>{}); break;
+    case 5: by_kind(int_c<1>{}, int_c<2>{}); break;
+    case 6: by_kind(int_c<2>{}, int_c<0>{}); break;
+    default: by_kind(int_c<2>{}, int_c<1>{}); break;  // 7
+    }
+}
+
+// One block of euler_to_mat3s: s and c hold the sines and cosines of the block's angles in
+// sequence order (3 per element). In the relabelled frame (euler.hpp, detail::frame) the matrix
+// is M = Rx(a) Ry(b) Rz(S c) (Tait-Bryan) or Rx(a) Ry(b) Rx(c) (proper), multiplied out here, and
+// R(axis_r, axis_col) = s_r s_col M_r,col with axes (I, J, K) and signs (1, 1, S).
+template <int I, int J, bool Proper, bool Intrinsic>
+XFORM_VECTORIZE inline void euler_mat3_block(const float* s, const float* c, mat3<float>* out, std::size_t n) noexcept {
+    constexpr int K = 3 - I - J;
+    constexpr float S = ((J - I + 3) % 3 == 1) ? 1.0f : -1.0f;
+    constexpr int ia = Intrinsic ? 0 : 2, ic = Intrinsic ? 2 : 0;
+    constexpr int ax[3] = {I, J, K};
+    constexpr float sg[3] = {1.0f, 1.0f, S};
+    for (std::size_t t = 0; t < n; ++t) {
+        const float sa = s[3 * t + ia], ca = c[3 * t + ia];
+        const float sb = s[3 * t + 1], cb = c[3 * t + 1];
+        const float sc = Proper ? s[3 * t + ic] : S * s[3 * t + ic], cc = c[3 * t + ic];
+        float m[3][3];  // m[row][col] of M
+        if (Proper) {
+            const float cbsc = cb * sc, cbcc = cb * cc;
+            m[0][0] = cb;       m[0][1] = sb * sc;                m[0][2] = sb * cc;
+            m[1][0] = sa * sb;  m[1][1] = ca * cc - sa * cbsc;    m[1][2] = -(ca * sc + sa * cbcc);
+            m[2][0] = -ca * sb; m[2][1] = sa * cc + ca * cbsc;    m[2][2] = ca * cbcc - sa * sc;
+        } else {
+            const float sasb = sa * sb, casb = ca * sb;
+            m[0][0] = cb * cc;               m[0][1] = -cb * sc;              m[0][2] = sb;
+            m[1][0] = sasb * cc + ca * sc;   m[1][1] = ca * cc - sasb * sc;   m[1][2] = -sa * cb;
+            m[2][0] = sa * sc - casb * cc;   m[2][1] = casb * sc + sa * cc;   m[2][2] = ca * cb;
+        }
+        float r[3][3];  // r[col][row] of R
+        r[ax[0]][ax[0]] = m[0][0];
+        r[ax[1]][ax[0]] = m[0][1];
+        r[ax[2]][ax[0]] = sg[2] * m[0][2];
+        r[ax[0]][ax[1]] = m[1][0];
+        r[ax[1]][ax[1]] = m[1][1];
+        r[ax[2]][ax[1]] = sg[2] * m[1][2];
+        r[ax[0]][ax[2]] = sg[2] * m[2][0];
+        r[ax[1]][ax[2]] = sg[2] * m[2][1];
+        r[ax[2]][ax[2]] = m[2][2];
+        out[t] = mat3<float>(vec3<float>(r[0][0], r[0][1], r[0][2]), vec3<float>(r[1][0], r[1][1], r[1][2]),
+                             vec3<float>(r[2][0], r[2][1], r[2][2]));
+    }
+}
+
+// One block of euler_to_quats: s and c of the half angles. The relabelled frame's quaternion
+// (x', y', z', w) = qx(a) qy(b) qz(S c) or qx(a) qy(b) qx(c), Hamilton products multiplied out;
+// R's quaternion has q_I = x', q_J = y', q_K = S z'.
+template <int I, int J, bool Proper, bool Intrinsic>
+XFORM_VECTORIZE inline void euler_quat_block(const float* s, const float* c, quat<float>* out, std::size_t n) noexcept {
+    constexpr int K = 3 - I - J;
+    constexpr float S = ((J - I + 3) % 3 == 1) ? 1.0f : -1.0f;
+    constexpr int ia = Intrinsic ? 0 : 2, ic = Intrinsic ? 2 : 0;
+    for (std::size_t t = 0; t < n; ++t) {
+        const float sa = s[3 * t + ia], ca = c[3 * t + ia];
+        const float sb = s[3 * t + 1], cb = c[3 * t + 1];
+        const float sc = Proper ? s[3 * t + ic] : S * s[3 * t + ic], cc = c[3 * t + ic];
+        // qx(a) qy(b) = (sa cb, ca sb, sa sb, ca cb)
+        const float px = sa * cb, py = ca * sb, pz = sa * sb, pw = ca * cb;
+        float q[3], w;
+        if (Proper) {  // times qx(c) = (sc, 0, 0, cc)
+            q[0] = pw * sc + px * cc;
+            q[1] = py * cc + pz * sc;
+            q[2] = S * (pz * cc - py * sc);
+            w = pw * cc - px * sc;
+        } else {  // times qz(c') = (0, 0, sc', cc)
+            q[0] = px * cc + py * sc;
+            q[1] = py * cc - px * sc;
+            q[2] = S * (pw * sc + pz * cc);
+            w = pw * cc - pz * sc;
+        }
+        float v[3];
+        v[I] = q[0];
+        v[J] = q[1];
+        v[K] = q[2];
+        out[t] = quat<float>(vec3<float>(v[0], v[1], v[2]), w);
+    }
+}
+
+// Copies a block of angle triples into buf (sequence order, 3 floats each), scaled by k (1 or
+// exactly 0.5 for half angles).
+XFORM_VECTORIZE inline void euler_gather(const euler_angles<float>* in, float* buf, std::size_t n, float k) noexcept {
+    for (std::size_t t = 0; t < n; ++t) {
+        buf[3 * t] = in[t].first * k;
+        buf[3 * t + 1] = in[t].second * k;
+        buf[3 * t + 2] = in[t].third * k;
+    }
+}
+
+// theta = |r| and (sin(theta/2)/theta, cos(theta/2)) for a block of rotation vectors, as
+// exp_coefficients(length(r)) (rotation.hpp) but with sincos_inplace: k[t], c[t].
+XFORM_VECTORIZE inline void rotvec_coefficients(const vec3<float>* in, float* k, float* c, std::size_t n) noexcept {
+    float theta[batch_trig_block], s[batch_trig_block];
+    std::uint32_t rare = 0;
+    for (std::size_t t = 0; t < n; ++t) {
+        const float x = in[t].x, y = in[t].y, z = in[t].z;
+        const float d = x * x + y * y + z * z;  // dot's order
+        const bool safe = sq_norm_safe(d);
+        rare |= static_cast<std::uint32_t>(!safe);
+        theta[t] = std::sqrt(d);
+    }
+    if (rare != 0)  // tiny, huge, infinite or NaN vectors: length's rescaled path
+        for (std::size_t t = 0; t < n; ++t) theta[t] = length(in[t]);
+    for (std::size_t t = 0; t < n; ++t) s[t] = theta[t] * 0.5f;  // h, then sin h
+    for (std::size_t t = 0; t < n; ++t) k[t] = s[t] == 0.0f ? 0.5f : 0.0f;  // h == 0: the limit 1/2
+    sincos_inplace(s, c, n);
+    for (std::size_t t = 0; t < n; ++t) k[t] = k[t] != 0.0f ? k[t] : s[t] / theta[t];
+}
+} // namespace detail
+
+/// out[i] = euler_to_mat3(order, in[i]) for i < n (euler.hpp), for any of the 24 orders. float:
+/// the sines and cosines of a block of angles are computed together by a vectorized polynomial
+/// kernel (detail/sincos.hpp: at most 1.55 ulp measured against long double for |angle| <= 8192;
+/// beyond that, std::sin and std::cos), and the product of the three axis rotations is multiplied
+/// out per order. Accuracy (tests/test_batch_trig.cpp, all 24 orders, random and edge angles):
+/// entries within 3 eps (absolute; measured 1.5) of the long double rotation and within 3 eps
+/// (measured 2) of the scalar euler_to_mat3, which calls std::sin / std::cos, so the two are not
+/// bitwise equal. Non-finite angles: NaN in exactly the entries where euler_to_mat3 gives NaN
+/// (those that depend on that angle), the other elements unaffected. double, and CUDA device
+/// code: the scalar function in a loop. out must not overlap in; n == 0 does nothing.
+template <class T>
+XFORM_HD inline void euler_to_mat3s(euler_order order, const euler_angles<T>* in, mat3<T>* out, std::size_t n) noexcept {
+#if !defined(__CUDA_ARCH__)
+    if constexpr (std::is_same_v<T, float>) {
+        constexpr std::size_t B = detail::batch_trig_block;
+        const detail::frame f = detail::frame_of(order);
+        for (std::size_t i = 0; i < n; i += B) {
+            const std::size_t m = n - i < B ? n - i : B;
+            float s[3 * B], c[3 * B];
+            detail::euler_gather(in + i, s, m, 1.0f);  // the angles, then their sines
+            detail::sincos_inplace(s, c, 3 * m);
+            detail::euler_dispatch(f, [&](auto I, auto J, auto P, auto In) XFORM_INLINE_LAMBDA {
+                detail::euler_mat3_block<decltype(I)::value, decltype(J)::value, decltype(P)::value, decltype(In)::value>(
+                    s, c, out + i, m);
+            });
+        }
+        return;
+    }
+#endif
+    for (std::size_t i = 0; i < n; ++i) out[i] = euler_to_mat3(order, in[i]);
+}
+
+/// out[i] = euler_to_quat(order, in[i]) for i < n (euler.hpp), for any of the 24 orders: the
+/// Hamilton product of the three axis quaternions, the same sign as euler_to_quat (no
+/// canonicalization). float: sines and cosines of the half angles by the vectorized kernel (see
+/// euler_to_mat3s). Accuracy (tests/test_batch_trig.cpp): components within 3 eps (measured 1.6)
+/// of the long double quaternion and within 3 eps (measured 2) of the scalar euler_to_quat;
+/// |1 - |q|| within 3 eps (measured 1.7). A non-finite angle gives NaN in every component, as
+/// euler_to_quat. double, and CUDA device code: the scalar function in a loop. out must not
+/// overlap in; n == 0 does nothing.
+template <class T>
+XFORM_HD inline void euler_to_quats(euler_order order, const euler_angles<T>* in, quat<T>* out, std::size_t n) noexcept {
+#if !defined(__CUDA_ARCH__)
+    if constexpr (std::is_same_v<T, float>) {
+        constexpr std::size_t B = detail::batch_trig_block;
+        const detail::frame f = detail::frame_of(order);
+        for (std::size_t i = 0; i < n; i += B) {
+            const std::size_t m = n - i < B ? n - i : B;
+            float s[3 * B], c[3 * B];
+            detail::euler_gather(in + i, s, m, 0.5f);  // the half angles, then their sines
+            detail::sincos_inplace(s, c, 3 * m);
+            detail::euler_dispatch(f, [&](auto I, auto J, auto P, auto In) XFORM_INLINE_LAMBDA {
+                detail::euler_quat_block<decltype(I)::value, decltype(J)::value, decltype(P)::value, decltype(In)::value>(
+                    s, c, out + i, m);
+            });
+        }
+        return;
+    }
+#endif
+    for (std::size_t i = 0; i < n; ++i) out[i] = euler_to_quat(order, in[i]);
+}
+
+/// out[i] = quat_from_rotation_vector(in[i]) for i < n (rotation.hpp, the exponential map):
+/// (sin(theta/2)/theta r, cos(theta/2)), theta = |r| by the same scaled norm, r == 0 and
+/// denormal r giving (r/2, 1). float: the half angles' sines and cosines by the vectorized kernel
+/// (see euler_to_mat3s). Accuracy (tests/test_batch_trig.cpp): components within 2 eps (measured
+/// 1.1) of the long double exponential for |r| <= pi, within 2 eps (measured 1) of the scalar
+/// function for any r (theta beyond 8192 rad through std::sin); NaN or infinite r gives NaN in
+/// every component, as the scalar function. double, and CUDA device code: the scalar function
+/// in a loop. out must not overlap in; n == 0 does nothing.
+template <class T>
+XFORM_VECTORIZE XFORM_HD inline void quats_from_rotation_vectors(const vec3<T>* in, quat<T>* out, std::size_t n) noexcept {
+#if !defined(__CUDA_ARCH__)
+    if constexpr (std::is_same_v<T, float>) {
+        constexpr std::size_t B = detail::batch_trig_block;
+        for (std::size_t i = 0; i < n; i += B) {
+            const std::size_t m = n - i < B ? n - i : B;
+            float k[B], c[B];
+            detail::rotvec_coefficients(in + i, k, c, m);
+            for (std::size_t t = 0; t < m; ++t) out[i + t] = quat<float>(in[i + t] * k[t], c[t]);
+        }
+        return;
+    }
+#endif
+    for (std::size_t i = 0; i < n; ++i) out[i] = quat_from_rotation_vector(in[i]);
+}
+
+/// out[i] = mat3_from_rotation_vector(in[i]) for i < n (rotation.hpp): the half-angle
+/// quaternion of quats_from_rotation_vectors, its matrix divided by its squared norm. Accuracy
+/// (tests/test_batch_trig.cpp): entries within 3 eps (measured 1.9) of the long double rotation
+/// for |r| <= pi and within 3 eps (measured 2) of the scalar function; same edges (r == 0 gives
+/// the identity, NaN gives NaN). double, and CUDA device code: the scalar function in a loop. out
+/// must not overlap in; n == 0 does nothing.
+template <class T>
+XFORM_VECTORIZE XFORM_HD inline void mat3s_from_rotation_vectors(const vec3<T>* in, mat3<T>* out, std::size_t n) noexcept {
+#if !defined(__CUDA_ARCH__)
+    if constexpr (std::is_same_v<T, float>) {
+        constexpr std::size_t B = detail::batch_trig_block;
+        for (std::size_t i = 0; i < n; i += B) {
+            const std::size_t m = n - i < B ? n - i : B;
+            float k[B], c[B];
+            detail::rotvec_coefficients(in + i, k, c, m);
+            for (std::size_t t = 0; t < m; ++t) {
+                const quat<float> q(in[i + t] * k[t], c[t]);
+                out[i + t] = detail::mat3_from_quat_scaled(q, dot(q, q));
+            }
+        }
+        return;
+    }
+#endif
+    for (std::size_t i = 0; i < n; ++i) out[i] = mat3_from_rotation_vector(in[i]);
+}
+
 // ---- matrix products -------------------------------------------------------------------------
 
 /// out[i] = a[i] * b[i] for i < n (b[i] applies first). out may equal a or b exactly (in
@@ -297,6 +568,44 @@ template <class T>
                                                std::span<mat4<type_identity_t<T>>> out) noexcept {
     if (out.size() < b.size()) return false;
     multiply(a, b.data(), out.data(), b.size());
+    return true;
+}
+
+/// euler_to_mat3s over spans (T from out); false (nothing written) when out.size() < in.size().
+template <class T>
+[[nodiscard]] XFORM_HD inline bool euler_to_mat3s(euler_order order, std::span<const euler_angles<type_identity_t<T>>> in,
+                                                  std::span<mat3<T>> out) noexcept {
+    if (out.size() < in.size()) return false;
+    euler_to_mat3s(order, in.data(), out.data(), in.size());
+    return true;
+}
+
+/// euler_to_quats over spans (T from out); false (nothing written) when out.size() < in.size().
+template <class T>
+[[nodiscard]] XFORM_HD inline bool euler_to_quats(euler_order order, std::span<const euler_angles<type_identity_t<T>>> in,
+                                                  std::span<quat<T>> out) noexcept {
+    if (out.size() < in.size()) return false;
+    euler_to_quats(order, in.data(), out.data(), in.size());
+    return true;
+}
+
+/// quats_from_rotation_vectors over spans (T from out); false (nothing written) when
+/// out.size() < in.size().
+template <class T>
+[[nodiscard]] XFORM_HD inline bool quats_from_rotation_vectors(std::span<const vec3<type_identity_t<T>>> in,
+                                                               std::span<quat<T>> out) noexcept {
+    if (out.size() < in.size()) return false;
+    quats_from_rotation_vectors(in.data(), out.data(), in.size());
+    return true;
+}
+
+/// mat3s_from_rotation_vectors over spans (T from out); false (nothing written) when
+/// out.size() < in.size().
+template <class T>
+[[nodiscard]] XFORM_HD inline bool mat3s_from_rotation_vectors(std::span<const vec3<type_identity_t<T>>> in,
+                                                               std::span<mat3<T>> out) noexcept {
+    if (out.size() < in.size()) return false;
+    mat3s_from_rotation_vectors(in.data(), out.data(), in.size());
     return true;
 }
 
