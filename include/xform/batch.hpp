@@ -346,6 +346,30 @@ XFORM_VECTORIZE inline void rotvec_coefficients(const vec3<float>* in, float* k,
     sincos_inplace(s, c, n);
     for (std::size_t t = 0; t < n; ++t) k[t] = k[t] != 0.0f ? k[t] : s[t] / theta[t];
 }
+// One block of mat3s_from_rotation_vectors: q = (k r, c), its matrix divided by |q|^2 in
+// mat3_from_quat_scaled's order (rotation.hpp), the quaternions first into local streams so
+// that both loops vectorize.
+XFORM_VECTORIZE inline void exp_mat3_block(const vec3<float>* in, const float* k, const float* c, mat3<float>* out,
+                                           std::size_t n) noexcept {
+    float qx[batch_trig_block], qy[batch_trig_block], qz[batch_trig_block], qs[batch_trig_block];
+    for (std::size_t t = 0; t < n; ++t) {
+        const float x = in[t].x * k[t], y = in[t].y * k[t], z = in[t].z * k[t], w = c[t];
+        qx[t] = x;
+        qy[t] = y;
+        qz[t] = z;
+        qs[t] = 1.0f / (((x * x + y * y) + z * z) + w * w);  // 1 / dot(q, q)
+    }
+    for (std::size_t t = 0; t < n; ++t) {
+        const float x = qx[t], y = qy[t], z = qz[t], w = c[t], s = qs[t];
+        const float xx = x * x, yy = y * y, zz = z * z, ww = w * w;
+        const float xy = x * y, xz = x * z, yz = y * z;
+        const float wx = w * x, wy = w * y, wz = w * z;
+        const float s2 = s + s;
+        out[t] = mat3<float>(vec3<float>(((ww + xx) - (yy + zz)) * s, (xy + wz) * s2, (xz - wy) * s2),
+                             vec3<float>((xy - wz) * s2, ((ww + yy) - (xx + zz)) * s, (yz + wx) * s2),
+                             vec3<float>((xz + wy) * s2, (yz - wx) * s2, ((ww + zz) - (xx + yy)) * s));
+    }
+}
 } // namespace detail
 
 /// out[i] = euler_to_mat3(order, in[i]) for i < n (euler.hpp), for any of the 24 orders. float:
@@ -450,10 +474,7 @@ XFORM_VECTORIZE XFORM_HD inline void mat3s_from_rotation_vectors(const vec3<T>* 
             const std::size_t m = n - i < B ? n - i : B;
             float k[B], c[B];
             detail::rotvec_coefficients(in + i, k, c, m);
-            for (std::size_t t = 0; t < m; ++t) {
-                const quat<float> q(in[i + t] * k[t], c[t]);
-                out[i + t] = detail::mat3_from_quat_scaled(q, dot(q, q));
-            }
+            detail::exp_mat3_block(in + i, k, c, out + i, m);
         }
         return;
     }
