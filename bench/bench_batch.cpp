@@ -15,6 +15,11 @@
 //   to_quats              to_quats(in, out, n)                   out[i] = quat_cast(in[i])
 //   multiply              multiply(a, b, out, n)                 out[i] = a[i] * b[i]
 //   multiply_fixed        multiply(a, b, out, n), one a          out[i] = a * b[i]
+//   euler_to_mat3s        euler_to_mat3s(intrinsic_xyz, ...)     out[i] = mat3(eulerAngleXYZ(e.x, e.y, e.z))
+//   euler_to_quats        euler_to_quats(extrinsic_xyz, ...)     out[i] = quat(e)
+//   exp_quats             quats_from_rotation_vectors(in, out)   out[i] = angleAxis(|r|, r / |r|)
+//   exp_mat3s             mat3s_from_rotation_vectors(in, out)   out[i] = mat3_cast(angleAxis(|r|, r / |r|))
+//   (the last four float only: xform's double overloads are the scalar functions in a loop)
 //
 // Sizes. `_1k`: 1024 elements per call, L1-resident, in the harness's scheme (bench_common.hpp):
 // a pool of pool_blocks() blocks of 1024 inputs (one matrix or quaternion per block for the ops
@@ -97,6 +102,10 @@ XFORM_BENCH_BATCH_OP_FD(batch_to_mat3s_1k, B::to_mat3s(a, o, n))
 XFORM_BENCH_BATCH_OP_FD(batch_to_quats_1k, B::to_quats(a, o, n))
 XFORM_BENCH_BATCH_OP_FD(batch_multiply_1k, B::multiply(a, b, o, n))
 XFORM_BENCH_BATCH_OP_FD(batch_multiply_fixed_1k, B::multiply_fixed(m, a, o, n))
+XFORM_BENCH_BATCH_OP(batch_euler_to_mat3s_1k, B::euler_to_mat3s(a, o, n))
+XFORM_BENCH_BATCH_OP(batch_euler_to_quats_1k, B::euler_to_quats(a, o, n))
+XFORM_BENCH_BATCH_OP(batch_exp_quats_1k, B::exp_quats(a, o, n))
+XFORM_BENCH_BATCH_OP(batch_exp_mat3s_1k, B::exp_mat3s(a, o, n))
 #undef XFORM_BENCH_BATCH_OP_FD
 #undef XFORM_BENCH_BATCH_OP
 
@@ -448,6 +457,24 @@ void register_batch() {
                                                                    out_of<BF::Mat4>{}, out_of<BD::Mat4>{});
     add_batch_fd<ops::batch_multiply_fixed_1k, ops::batch_multiply_fixed_1k_d>(
         gen_rigid_mat4, gen_rigid_mat4, gen_none, out_of<BF::Mat4>{}, out_of<BD::Mat4>{});
+    // Tait-Bryan angles as euler_to_mat3 / euler_to_quat (bench_euler.cpp); rotation vectors as
+    // rotvec_to_quat (uniform direction, angle uniform in (0, pi)). Float only.
+    add(ops::batch_euler_to_mat3s_1k::name, name, [](benchmark::State& st) {
+        run_batch_1k<ops::batch_euler_to_mat3s_1k, float>(st, ops::batch_euler_to_mat3s_1k::name, gen_none, gen_tait_bryan,
+                                                          gen_none, out_of<BF::Mat3>{});
+    });
+    add(ops::batch_euler_to_quats_1k::name, name, [](benchmark::State& st) {
+        run_batch_1k<ops::batch_euler_to_quats_1k, float>(st, ops::batch_euler_to_quats_1k::name, gen_none, gen_tait_bryan,
+                                                          gen_none, out_of<BF::Quat>{});
+    });
+    add(ops::batch_exp_quats_1k::name, name, [](benchmark::State& st) {
+        run_batch_1k<ops::batch_exp_quats_1k, float>(st, ops::batch_exp_quats_1k::name, gen_none, gen_rotvec, gen_none,
+                                                     out_of<BF::Quat>{});
+    });
+    add(ops::batch_exp_mat3s_1k::name, name, [](benchmark::State& st) {
+        run_batch_1k<ops::batch_exp_mat3s_1k, float>(st, ops::batch_exp_mat3s_1k::name, gen_none, gen_rotvec, gen_none,
+                                                     out_of<BF::Mat3>{});
+    });
 }
 
 } // namespace bench

@@ -12,6 +12,9 @@
 //   to_mat3s(in, out, n), to_quats(in, out, n)
 //   multiply(a, b, out, n)                 out[i] = a[i] * b[i]
 //   multiply_fixed(a, b, out, n)           out[i] = a * b[i]
+//   euler_to_mat3s(in, out, n)             Euler angles to matrices, intrinsic x-y-z (float only)
+//   euler_to_quats(in, out, n)             Euler angles to quaternions, extrinsic x-y-z (float only)
+//   exp_quats(in, out, n), exp_mat3s(in, out, n)   rotation vectors to quaternions / matrices
 //
 // xform: one call of include/xform/batch.hpp each; GLM (plain and SIMD): the loop a GLM user
 // writes over the same arrays (impl/glm_batch.hpp).

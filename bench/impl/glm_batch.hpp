@@ -10,6 +10,10 @@
 //   to_mat3s, to_quats    out[i] = mat3_cast(in[i]), quat_cast(in[i])
 //   multiply              out[i] = a[i] * b[i]
 //   multiply_fixed        out[i] = a * b[i]
+//   euler_to_mat3s        out[i] = mat3(eulerAngleXYZ(e.x, e.y, e.z))   (intrinsic x-y-z)
+//   euler_to_quats        out[i] = quat(e)                               (extrinsic x-y-z)
+//   exp_quats             t = length(r); out[i] = angleAxis(t, r / t)    (as rotvec_to_quat)
+//   exp_mat3s             mat3_cast(angleAxis(t, r / t))
 #ifndef XFORM_BENCH_IMPL_GLM_BATCH_HPP
 #define XFORM_BENCH_IMPL_GLM_BATCH_HPP
 
@@ -17,6 +21,7 @@
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <glm/gtx/euler_angles.hpp>  // GLM_ENABLE_EXPERIMENTAL: a compile definition (bench/CMakeLists.txt)
 
 #include "glm.hpp"
 
@@ -31,8 +36,11 @@ struct batch : convert<T> {
     using Mat3 = glm::mat<3, 3, T>;
     using Mat4 = glm::mat<4, 4, T>;
 
+    using Euler = Vec3;  // in sequence order
+
     using convert<T>::from;  // the conversions (impl/glm.hpp)
     using convert<T>::pod;
+    static Euler from(const e3& p) noexcept { return Euler(p.a, p.b, p.c); }
 
     // ---- the loops a GLM user writes ----
     XFORM_BENCH_INLINE static void transform_points(const Mat4& m, const Vec3* in, Vec3* out, std::size_t n) noexcept {
@@ -72,6 +80,24 @@ struct batch : convert<T> {
     }
     XFORM_BENCH_INLINE static void multiply_fixed(const Mat4& a, const Mat4* b, Mat4* out, std::size_t n) noexcept {
         for (std::size_t i = 0; i < n; ++i) out[i] = a * b[i];
+    }
+    XFORM_BENCH_INLINE static void euler_to_mat3s(const Euler* in, Mat3* out, std::size_t n) noexcept {
+        for (std::size_t i = 0; i < n; ++i) out[i] = Mat3(glm::eulerAngleXYZ(in[i].x, in[i].y, in[i].z));
+    }
+    XFORM_BENCH_INLINE static void euler_to_quats(const Euler* in, Quat* out, std::size_t n) noexcept {
+        for (std::size_t i = 0; i < n; ++i) out[i] = Quat(in[i]);
+    }
+    XFORM_BENCH_INLINE static void exp_quats(const Vec3* in, Quat* out, std::size_t n) noexcept {
+        for (std::size_t i = 0; i < n; ++i) {
+            const T t = glm::length(in[i]);
+            out[i] = glm::angleAxis(t, in[i] / t);
+        }
+    }
+    XFORM_BENCH_INLINE static void exp_mat3s(const Vec3* in, Mat3* out, std::size_t n) noexcept {
+        for (std::size_t i = 0; i < n; ++i) {
+            const T t = glm::length(in[i]);
+            out[i] = glm::mat3_cast(glm::angleAxis(t, in[i] / t));
+        }
     }
 };
 

@@ -20,8 +20,11 @@ struct batch : convert<T> {
     using Mat3 = xform::mat3<T>;
     using Mat4 = xform::mat4<T>;
 
+    using Euler = xform::euler_angles<T>;
+
     using convert<T>::from;  // the conversions (impl/xform.hpp)
     using convert<T>::pod;
+    static Euler from(const e3& p) noexcept { return {p.a, p.b, p.c}; }
 
     // ---- the batch ops: one call each ----
     XFORM_BENCH_INLINE static void transform_points(const Mat4& m, const Vec3* in, Vec3* out, std::size_t n) noexcept {
@@ -51,6 +54,19 @@ struct batch : convert<T> {
     }
     XFORM_BENCH_INLINE static void multiply_fixed(const Mat4& a, const Mat4* b, Mat4* out, std::size_t n) noexcept {
         xform::multiply(a, b, out, n);
+    }
+    /// The orders GLM has (as bench_euler.cpp): intrinsic x-y-z matrices, extrinsic x-y-z quaternions.
+    XFORM_BENCH_INLINE static void euler_to_mat3s(const Euler* in, Mat3* out, std::size_t n) noexcept {
+        xform::euler_to_mat3s(xform::euler_order::intrinsic_xyz, in, out, n);
+    }
+    XFORM_BENCH_INLINE static void euler_to_quats(const Euler* in, Quat* out, std::size_t n) noexcept {
+        xform::euler_to_quats(xform::euler_order::extrinsic_xyz, in, out, n);
+    }
+    XFORM_BENCH_INLINE static void exp_quats(const Vec3* in, Quat* out, std::size_t n) noexcept {
+        xform::quats_from_rotation_vectors(in, out, n);
+    }
+    XFORM_BENCH_INLINE static void exp_mat3s(const Vec3* in, Mat3* out, std::size_t n) noexcept {
+        xform::mat3s_from_rotation_vectors(in, out, n);
     }
 };
 
