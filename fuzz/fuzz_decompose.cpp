@@ -181,7 +181,16 @@ void run(fz::reader& in) {
     for (int k = 0; k < 3; ++k)
         if (d.scale[k] != T(0)) min_scale = std::fmin(min_scale, std::fabs(L(d.scale[k])));
     // (and the solve multiplies entries pairwise: their squares must stay in range too)
-    const bool p_in_range = in_range && mag / std::fmin(min_scale, 1.0L) < L(std::numeric_limits<T>::max()) / 1e9L &&
+    // (this bounds (p, w) only up to the shear's amplification: arbitrary entries must also be moderate,
+    // 0 or within 2^+-20, as the matrices built from parts are)
+    bool moderate = true;
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) {
+            const ld x = std::fabs(L(m[c][r]));
+            moderate = moderate && (x == 0 || (x >= 0x1p-20L && x <= 0x1p20L));
+        }
+    const bool p_in_range = in_range && (mode != 0 || moderate) &&
+                            mag / std::fmin(min_scale, 1.0L) < L(std::numeric_limits<T>::max()) / 1e9L &&
                             mag * mag < L(std::numeric_limits<T>::max()) / 1e6L;
     if (p_in_range) FZ_CHECK(parts_finite(p));
 }

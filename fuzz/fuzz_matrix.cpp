@@ -121,8 +121,10 @@ xform::mat4<T> random_mat4(fz::reader& in, bool affine, int emin, int emax) {
 
 template <class T>
 void inverses(fz::reader& in) {
-    const bool affine = in.boolean();
-    const xform::mat4<T> m = random_mat4<T>(in, affine, -30, 30);
+    const xform::mat4<T> m = random_mat4<T>(in, in.boolean(), -30, 30);
+    // try_inverse tests the linear part of a matrix whose last row is exactly (0, 0, 0, 1), however
+    // it was made
+    const bool affine = m[0][3] == T(0) && m[1][3] == T(0) && m[2][3] == T(0) && m[3][3] == T(1);
     const T tol_eps = static_cast<T>(16);
     const std::optional<xform::mat4<T>> inv = xform::try_inverse(m, tol_eps);
     if (!fz::all_finite_m(m)) {
@@ -160,6 +162,10 @@ void inverses(fz::reader& in) {
                 in_range = in_range && std::fabs(ref.a[i][j]) < fz::L(std::numeric_limits<T>::max()) / 1024;
         if (in_range) FZ_CHECK(inv.has_value());
     }
+    FZ_LOG("affine %d rcond %Lg tol %Lg has %d\n", int(affine), rcond, tol, int(inv.has_value()));
+    for (int c = 0; c < 4; ++c)
+        FZ_LOG("m col %d: %.17g %.17g %.17g %.17g\n", c, double(m[c][0]), double(m[c][1]), double(m[c][2]),
+               double(m[c][3]));
     if (rcond < tol / 64) FZ_CHECK(!inv.has_value());
 
     // the 3x3 try_inverse of the linear part

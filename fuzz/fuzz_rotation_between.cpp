@@ -15,7 +15,7 @@
 //    up to the sign of zeros); v . n == 0 exactly gives {q, identity};
 //    NaN or inf in q or n gives NaN in every component of both;
 //  - twist_angle(q, n) is in [-pi, pi], the same for q and -q bit for bit, and the angle of the
-//    twist about n.
+//    twist about n (within 12 eps: the twist's components are within 3 eps each).
 #include <cstddef>
 #include <cstdint>
 
@@ -206,7 +206,9 @@ void swing_twist(fz::reader& in) {
     if (nq == 0) return;
     // a q of subnormal magnitude: v . n underflows (the doc's "absent under- and overflow")
     if (nq < fz::L(std::numeric_limits<T>::min()) / fz::eps<T>()) return;
-    FZ_CHECK(fz::unit_error(st.twist) <= 3);
+    // the bounds hold for a unit axis; a rounded one (|n| = 1 +- 4 eps) adds its deviation
+    const ld axis_dev = std::fabs(nn - 1) / fz::eps<T>();
+    FZ_CHECK(fz::unit_error(st.twist) <= 3 + axis_dev);
     FZ_CHECK(st.twist.w >= T(0));
     // twist about n: its vector part parallel to n
     {
@@ -220,14 +222,14 @@ void swing_twist(fz::reader& in) {
         const ld sdot = L(st.swing.x) * L(n.x) + L(st.swing.y) * L(n.y) + L(st.swing.z) * L(n.z);
         FZ_LOG("swing . n = %Lg eps of |swing|, |n| - 1 = %Lg eps\n",
                std::fabs(sdot) / (fz::norm_ld(st.swing) * fz::eps<T>()), (nn - 1) / fz::eps<T>());
-        FZ_CHECK(std::fabs(sdot) / (fz::norm_ld(st.swing) * fz::eps<T>()) <= 4);
+        FZ_CHECK(std::fabs(sdot) / (fz::norm_ld(st.swing) * fz::eps<T>()) <= 4 + axis_dev);
     }
     // swing * twist == q
     {
         const xform::quat<T> p = st.swing * st.twist;
         const ld d = std::fmax(std::fmax(std::fabs(L(p.x) - L(q.x)), std::fabs(L(p.y) - L(q.y))),
                                std::fmax(std::fabs(L(p.z) - L(q.z)), std::fabs(L(p.w) - L(q.w))));
-        FZ_CHECK(d / (nq * fz::eps<T>()) <= 8);
+        FZ_CHECK(d / (nq * fz::eps<T>()) <= 8 + axis_dev);
     }
     // the twist angle is the twist's angle about n (unless the singular case, where both are 0 / identity)
     {
@@ -238,7 +240,7 @@ void swing_twist(fz::reader& in) {
         FZ_LOG("twist angle %.17g from twist %.20Lg diff %Lg eps\n", double(ta), ang, diff / fz::eps<T>());
         // the twist's components are within 3 eps (its unit bound), which moves its angle by up to
         // 2 sqrt(2) 3 eps: 8.5, and 12 with the rounding of twist_angle's own atan2
-        FZ_CHECK(diff / fz::eps<T>() <= 12);
+        FZ_CHECK(diff / fz::eps<T>() <= 12 + 2 * axis_dev);
     }
 }
 

@@ -5,6 +5,7 @@ Each harness reads a type selector byte, then branch selectors and values (fuzz/
 The seeds walk every top-level branch of every harness in float and double, once with the rest
 zero (the simplest values) and once with fixed pseudo-random bytes, and add the minimized
 reproducers of the library bugs the harnesses found (fuzz/findings/, see docs/fuzzing.md).
+Files named regression-* (inputs on which a harness's own check was once wrong) are kept.
 """
 import os
 import random
@@ -28,8 +29,10 @@ def main():
     rng = random.Random(20261224)
     for family, (types, branches) in FAMILIES.items():
         out = os.path.join(HERE, "corpus", family)
-        shutil.rmtree(out, ignore_errors=True)
-        os.makedirs(out)
+        os.makedirs(out, exist_ok=True)
+        for name in os.listdir(out):  # regression-* files (inputs that once broke a harness) are kept
+            if name.startswith("seed-") or name.startswith("finding-"):
+                os.remove(os.path.join(out, name))
         n = 0
         for t in range(types):
             for b in range(branches):

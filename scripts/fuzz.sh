@@ -66,7 +66,7 @@ for f in "${FAMILIES[@]}"; do
 done
 wait
 
-printf '\n%-18s %14s %8s %9s %8s\n' harness executions seconds corpus findings
+printf '\n%-22s %14s %8s %9s %8s\n' harness executions seconds corpus findings
 for f in "${FAMILIES[@]}"; do
     log="$BUILD_DIR/logs/$f.log"
     # fork mode prints "#N ... exec/s: ..." lines; the last one has the total
@@ -76,7 +76,7 @@ for f in "${FAMILIES[@]}"; do
     [ -n "$secs" ] || secs=$TIME
     ncorpus=$(find "$BUILD_DIR/corpus/$f" -type f | wc -l)
     nfind=$(find "$BUILD_DIR/findings/$f" -type f \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \) | wc -l)
-    printf '%-18s %14s %8s %9s %8s\n' "fuzz_$f" "$execs" "$secs" "$ncorpus" "$nfind"
+    printf '%-22s %14s %8s %9s %8s\n' "fuzz_$f" "$execs" "$secs" "$ncorpus" "$nfind"
 done
 echo
 echo "logs: $BUILD_DIR/logs/, findings: $BUILD_DIR/findings/<family>/ (reproduce: $BUILD_DIR/fuzz/fuzz_<family> <file>)"
