@@ -9,19 +9,20 @@
 //     11 significant bits (so j * part is exact for j < 2^13, with or without a fused
 //     multiply-add: -ffp-contract=fast on an FMA target and -ffp-contract=off give results within
 //     the same bound) and a fifth holding the next 24 bits: the split is pi/2 to 2.7e-24. The
-//     first subtractions are exact (Sterbenz), so a reduced argument near a multiple of pi/2 keeps
-//     its relative accuracy.
+//     first two subtractions are exact (Sterbenz); the third is done by Knuth's TwoSum, its
+//     rounding error added back with the last two parts, so r is rounded once, and a reduced
+//     argument near a multiple of pi/2 keeps its relative accuracy.
 //  3. sin and cos of r in [-pi/4, pi/4] by the minimax polynomials of Cephes sinf.c / cosf.c
-//     (S. L. Moshier, Cephes Math Library 2.2, 1992; the same coefficients as SLEEF's
-//     xsinf/xcosf u35 variants): sin r = r + r^3 (s1 + s2 r^2 + s3 r^4),
+//     (S. L. Moshier, Cephes Math Library 2.2, 1992): sin r = r + r^3 (s1 + s2 r^2 + s3 r^4),
 //     cos r = 1 - r^2/2 + r^4 (c1 + c2 r^2 + c3 r^4).
 //  4. Quadrant q = j mod 4: (sin, cos) = (s, c), (c, -s), (-s, -c), (-c, s); the sine's sign bit
 //     then xor-ed with x's, so sin(-x) == -sin(x) and cos(-x) == cos(x) bit for bit, and
 //     sin(-0) == -0.
 //
 // Range and edges: the fast path holds for |x| <= sincos_fast_limit = 8192 (2^13; j < 2^13).
-// Lanes beyond it (finite or infinite) are recomputed by std::sin / std::cos in a second pass
-// that runs only when a block has such a lane; NaN gives NaN and infinity NaN, as std does.
+// A block holding an element beyond it (or infinite, or NaN) is computed element by element
+// instead, with std::sin / std::cos for the elements beyond the limit: NaN gives NaN and
+// infinity NaN, as std does.
 // Denormals are handled (sin x == x, cos x == 1), as long as the FPU does not flush them.
 //
 // Measured error against sinl / cosl of the float input (long double): over every float of
