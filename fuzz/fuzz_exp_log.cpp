@@ -50,15 +50,7 @@ void rotation_vectors(fz::reader& in) {
         return;
     }
     FZ_CHECK(fz::finite_q(q) && fz::all_finite_m(m));
-    bool check_unit = true;
-#if !XFORM_FUZZ_CHECK_HUGE_ROTATION_VECTOR
-    // Known library bug, reported (fuzz/findings/README.md, exp_log-quat-from-huge-rotation-vector):
-    // for |r| beyond 1 / (T's smallest normal) the coefficient sin(theta/2) / theta is subnormal and
-    // q = r * k loses bits: |1 - |q|| = 2.02 eps at |r| = 1.8e308. Build with
-    // -DXFORM_FUZZ_CHECK_HUGE_ROTATION_VECTOR=1 to check it.
-    check_unit = rlen < 1 / fz::L(std::numeric_limits<T>::min());
-#endif
-    if (check_unit) FZ_CHECK(fz::unit_error(q) <= 2);
+    FZ_CHECK(fz::unit_error(q) <= 2);
     FZ_CHECK(fz::orthogonality_error(m) <= 12);
     FZ_CHECK(fz::det_lm3(fz::to_lm3(m)) > 0);
     {
@@ -91,12 +83,6 @@ void logs(fz::reader& in) {
     const xform::quat<T> q = wild ? in.quat_any<T>() : in.quat_bounded<T>(-60, 60);
     const xform::vec3<T> v = xform::rotation_vector(q);
     if (fz::any_nan(q)) {
-#if !XFORM_FUZZ_CHECK_NAN_W_LOG
-        // Known library bug, reported (fuzz/findings/README.md, exp_log-rotation-vector-nan-w):
-        // rotation_vector((0, 0, 0, NaN)) gives (0, 0, 0), not NaN. Build with
-        // -DXFORM_FUZZ_CHECK_NAN_W_LOG=1 to check it.
-        if (q.x == T(0) && q.y == T(0) && q.z == T(0)) return;
-#endif
         FZ_CHECK(fz::any_nan(v));
         return;
     }
@@ -109,16 +95,6 @@ void logs(fz::reader& in) {
         FZ_CHECK(v.x == T(0) && v.y == T(0) && v.z == T(0));
         return;
     }
-#if !XFORM_FUZZ_CHECK_QUAT_LOG_RANGE
-    // Known library bugs, reported (fuzz/findings/README.md): rotation_vector(q) (and angle, axis)
-    // is not scale-free at the ends of T's range. A finite q whose vector part has |v| beyond the
-    // largest finite T (e.g. (max, max, 0, 0)) gives (0, 0, 0) instead of the rotation by pi about
-    // v / |v| (exp_log-rotation-vector-huge-vector-part); a q of denormal magnitude gives an angle
-    // from the rounded denormal |v| (1e6 eps off: exp_log-rotation-vector-denormal-quat). Build
-    // with -DXFORM_FUZZ_CHECK_QUAT_LOG_RANGE=1 to check them.
-    if (fz::length_ld(q.vec()) > fz::L(std::numeric_limits<T>::max())) return;
-    if (fz::norm_ld(q) < fz::L(std::numeric_limits<T>::min()) / fz::eps<T>()) return;
-#endif
     // exp(log(q)) is q's rotation: log 8 eps, exp 4 eps (rotation angle)
     const xform::quat<T> e = xform::quat_from_rotation_vector(v);
     FZ_CHECK(fz::quat_angle_between(q, e) / fz::eps<T>() <= 8 + 4 + 2);

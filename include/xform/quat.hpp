@@ -165,23 +165,54 @@ template <class T>
     return quat<T>(r.vec() + vec3<T>(), T(0));  // + 0 turns -0 into +0
 }
 
-/// Rotation angle of q in [0, pi]: 2 atan2(|v|, |w|). Right for non-unit q (scale-free) and
-/// accurate near 0 and pi, unlike 2 acos(w). The zero quaternion gives 0; NaN gives NaN.
+namespace detail {
+// |v| and w of q, or of q scaled by a power of two (exact, so the ratio, and the angle, is that of
+// q) where |v| overflows (components near the largest T) or is subnormal (its bits rounded
+// away): then the largest |x|, |y|, |z| is brought into [1/2, 1). Zero, NaN and infinite
+// vector parts are left as they are.
+template <class T>
+struct vec_norm_w {
+    vec3<T> v;
+    T n;  // |v|
+    T w;
+};
+template <class T>
+XFORM_HD XFORM_COLD vec_norm_w<T> vec_norm_w_rescaled(const vec3<T>& v, T n, T w) noexcept {
+    const T m = max_abs(v);
+    if (!(m > T(0)) || m > detail::limits<T>::max()) return {v, n, w};
+    int e = 0;
+    static_cast<void>(std::frexp(m, &e));
+    const vec3<T> s(std::ldexp(v.x, -e), std::ldexp(v.y, -e), std::ldexp(v.z, -e));
+    return {s, length(s), std::ldexp(w, -e)};  // w may round to 0 or inf: the angle's limit
+}
+template <class T>
+XFORM_HD inline vec_norm_w<T> vec_norm_w_of(const vec3<T>& v, T w) noexcept {
+    const T n = length(v);
+    if ((n >= detail::limits<T>::min() && n <= detail::limits<T>::max()) || n == T(0)) return {v, n, w};
+    return vec_norm_w_rescaled(v, n, w);  // subnormal or overflowed |v|, or NaN
+}
+} // namespace detail
+
+/// Rotation angle of q in [0, pi]: 2 atan2(|v|, |w|). Right for non-unit q (scale-free, also
+/// where |v| would overflow or be subnormal) and accurate near 0 and pi, unlike 2 acos(w). The
+/// zero quaternion gives 0; NaN gives NaN; an infinite component gives the limit (pi for an
+/// infinite v and finite w, 0 for an infinite w and finite v, pi/2 for both).
 template <class T>
 [[nodiscard]] XFORM_HD inline T angle(const quat<T>& q) noexcept {
-    return T(2) * std::atan2(length(q.vec()), std::fabs(q.w));
+    const detail::vec_norm_w<T> p = detail::vec_norm_w_of(q.vec(), q.w);
+    return T(2) * std::atan2(p.n, std::fabs(p.w));
 }
 
 /// Unit rotation axis v / |v| with the sign of w folded in, so that angle(q) in [0, pi] and
-/// axis(q) describe the same rotation. A rotation by 0 (v == 0) has no axis: gives (1, 0, 0).
-/// NaN gives NaN.
+/// axis(q) describe the same rotation; accurate for every finite non-zero v (`normalize`:
+/// subnormal and huge v included). A rotation by 0 (v == 0) has no axis: gives (1, 0, 0).
+/// NaN gives NaN, and so does an infinite component of v.
 template <class T>
 [[nodiscard]] XFORM_HD inline vec3<T> axis(const quat<T>& q) noexcept {
     if (q.w != q.w) return vec3<T>(q.w);  // NaN w: NaN axis (the sign to fold is unknown)
     const vec3<T> v = q.w < T(0) ? -q.vec() : q.vec();
-    const T n = length(v);
-    if (n == T(0)) return vec3<T>::unit_x();
-    return v / n;
+    if (v.x == T(0) && v.y == T(0) && v.z == T(0)) return vec3<T>::unit_x();
+    return normalize(v);
 }
 
 /// Angle in [0, pi] of the rotation taking a to b: angle(conj(a) * b). Sign-safe (q and -q are

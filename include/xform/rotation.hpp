@@ -210,6 +210,23 @@ XFORM_HD inline half_angle<T> exp_coefficients(T theta) noexcept {
     if (h == T(0)) return {T(0.5), T(1)};
     return {std::sin(h) / theta, std::cos(h)};
 }
+// Above this angle sin(theta/2) / theta can be subnormal (sin(theta/2) of a huge argument is as
+// small as about 2^-61 in double, 2^-30 in float), losing bits: there the exponential is formed
+// as (r / theta) sin(theta/2) instead (`quat_from_huge_rotation_vector`). sqrt(max) rounded down
+// to a power of two: 2^511 in double, 2^63 in float.
+template <class T>
+XFORM_HD constexpr T huge_rotation_angle() noexcept {
+    if constexpr (sizeof(T) == sizeof(float)) {
+        return T(0x1p63f);
+    } else {
+        return T(0x1p511);
+    }
+}
+template <class T>
+XFORM_HD XFORM_COLD quat<T> quat_from_huge_rotation_vector(const vec3<T>& r, T theta) noexcept {
+    const T h = theta * T(0.5);
+    return quat<T>((r / theta) * std::sin(h), std::cos(h));  // theta == inf: NaN
+}
 } // namespace detail
 
 /// The unit quaternion of the rotation vector r (the exponential map):
@@ -218,7 +235,9 @@ XFORM_HD inline half_angle<T> exp_coefficients(T theta) noexcept {
 /// beyond 2 pi included. |r| beyond the largest finite T, or NaN, gives NaN.
 template <class T>
 [[nodiscard]] XFORM_HD inline quat<T> quat_from_rotation_vector(const vec3<T>& r) noexcept {
-    const detail::half_angle<T> e = detail::exp_coefficients(length(r));
+    const T theta = length(r);
+    if (theta > detail::huge_rotation_angle<T>()) return detail::quat_from_huge_rotation_vector(r, theta);
+    const detail::half_angle<T> e = detail::exp_coefficients(theta);
     return quat<T>(r * e.k, e.c);
 }
 
@@ -229,7 +248,12 @@ template <class T>
 /// same edges as `quat_from_rotation_vector` (r == 0 gives the identity).
 template <class T>
 [[nodiscard]] XFORM_HD inline mat3<T> mat3_from_rotation_vector(const vec3<T>& r) noexcept {
-    const detail::half_angle<T> e = detail::exp_coefficients(length(r));
+    const T theta = length(r);
+    if (theta > detail::huge_rotation_angle<T>()) {
+        const quat<T> q = detail::quat_from_huge_rotation_vector(r, theta);
+        return detail::mat3_from_quat_scaled(q, dot(q, q));
+    }
+    const detail::half_angle<T> e = detail::exp_coefficients(theta);
     const quat<T> q(r * e.k, e.c);
     return detail::mat3_from_quat_scaled(q, dot(q, q));
 }
@@ -237,15 +261,16 @@ template <class T>
 /// The rotation vector of q (the log map), angle in [0, pi]: with q made canonical (w >= 0, and
 /// at w == 0 the first non-zero of x, y, z positive), 2 atan2(|v|, w) * v / |v|. Exact at 0 and
 /// at pi, right for non-unit q; tiny angles keep full relative accuracy. The zero quaternion
-/// and the identity give (0, 0, 0); NaN gives NaN.
+/// and the identity give (0, 0, 0); NaN gives NaN (a NaN w with v == 0 included). Scale-free also
+/// where |v| would overflow or be subnormal (q scaled by a power of two first); an infinite
+/// component of v gives NaN.
 template <class T>
 [[nodiscard]] XFORM_HD inline vec3<T> rotation_vector(const quat<T>& q0) noexcept {
     const quat<T> q = canonical(q0);
-    const vec3<T> v = q.vec();
-    const T n = length(v);
-    if (n == T(0)) return vec3<T>();  // identity or zero quaternion (+0 components)
-    const T theta = T(2) * std::atan2(n, q.w);
-    return detail::scaled_to_length(v, n, theta);  // tiny non-unit q: no overflow
+    const detail::vec_norm_w<T> p = detail::vec_norm_w_of(q.vec(), q.w);
+    if (p.n == T(0)) return q.w == q.w ? vec3<T>() : vec3<T>(q.w);  // identity or zero quaternion (+0)
+    const T theta = T(2) * std::atan2(p.n, p.w);
+    return detail::scaled_to_length(p.v, p.n, theta);  // tiny non-unit q: no overflow
 }
 
 /// The rotation vector of a rotation matrix (the log map), through the Shepperd quaternion and

@@ -126,6 +126,7 @@ XFORM_HD inline axis_angle_sc<T> split_rotation_vector(const vec3<T>& phi) noexc
 // exp(phi) from its split, bitwise as `quat_from_rotation_vector` (detail::exp_coefficients).
 template <class T>
 XFORM_HD inline quat<T> quat_from_split(const vec3<T>& phi, const axis_angle_sc<T>& e) noexcept {
+    if (e.theta > huge_rotation_angle<T>()) return quat<T>(e.n * e.sh, e.ch);  // as quat_from_huge_rotation_vector
     const T k = e.theta * T(0.5) == T(0) ? T(0.5) : e.sh / e.theta;
     return quat<T>(phi * k, e.ch);
 }
@@ -140,11 +141,13 @@ struct log_split {
 template <class T>
 XFORM_HD inline log_split<T> split_log(const quat<T>& q0) noexcept {
     const quat<T> q = canonical(q0);
-    const vec3<T> v = q.vec();
-    const T n = length(v);
-    if (n == T(0)) return {vec3<T>(), {vec3<T>(), T(0), T(0), T(1)}};  // as rotation_vector
-    const T theta = T(2) * std::atan2(n, q.w);
-    return {scaled_to_length(v, n, theta), {v / n, theta, n, q.w}};  // as rotation_vector
+    const vec_norm_w<T> p = vec_norm_w_of(q.vec(), q.w);  // as rotation_vector, from here on
+    if (p.n == T(0)) {
+        if (q.w != q.w) return {vec3<T>(q.w), {vec3<T>(q.w), q.w, q.w, q.w}};  // NaN w
+        return {vec3<T>(), {vec3<T>(), T(0), T(0), T(1)}};
+    }
+    const T theta = T(2) * std::atan2(p.n, p.w);
+    return {scaled_to_length(p.v, p.n, theta), {p.v / p.n, theta, p.n, p.w}};
 }
 
 // Left Jacobian coefficients in the unit-axis form J_l = I + a hat(n) + b hat(n)^2:

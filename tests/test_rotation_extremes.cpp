@@ -1,0 +1,130 @@
+// Conformance: the log map, angle and axis of quaternions at the ends of the floating-point range,
+// and the exponential map of huge rotation vectors (fuzz findings exp_log-*, fuzz/findings/).
+// rotation_vector, so3::log, angle and axis are scale-free for every finite q: a vector part
+// whose length overflows (components near the largest T) or is subnormal gives the rotation of
+// q scaled by a power of two, against a long double reference of the same rotation; a NaN w
+// with a zero vector part gives NaN. quat_from_rotation_vector stays unit within 2 eps for
+// |r| up to the largest T, where sin(theta/2) / theta would be subnormal.
+#include "xform_test.hpp"
+
+#include <xform/so3.hpp>
+
+#include <cstring>
+
+namespace {
+
+using xt::ld;
+
+template <class T>
+class RotationExtremes : public ::testing::Test {};
+TYPED_TEST_SUITE(RotationExtremes, xt::Scalars, xt::ScalarNames);
+
+// The long double rotation vector of q (canonical: w >= 0), from its normalized components.
+template <class T>
+xt::lvec3 ref_rotation_vector(const xform::quat<T>& q) {
+    xt::lquat l = xt::normalize(xt::to_ld(q));
+    if (l.w < 0) l = {-l.x, -l.y, -l.z, -l.w};
+    const xt::lvec3 v = l.vec();
+    const ld n = xt::length(v);
+    return v * (2 * std::atan2(n, l.w) / n);
+}
+
+// Bit for bit equal (the objects are plain floats, no padding).
+template <class A>
+bool same_bits(const A& a, const A& b) {
+    return std::memcmp(&a, &b, sizeof(A)) == 0;
+}
+
+template <class T>
+ld max_err(const xform::vec3<T>& got, xt::lvec3 want) {
+    return std::fmax(std::fabs(ld(got.x) - want.x), std::fmax(std::fabs(ld(got.y) - want.y), std::fabs(ld(got.z) - want.z)));
+}
+
+TYPED_TEST(RotationExtremes, LogOfAVectorPartWhoseLengthOverflows) {
+    using T = TypeParam;
+    const T M = std::numeric_limits<T>::max();
+    for (const auto& q : {xform::quat<T>::from_xyzw(M, M, 0, 0), xform::quat<T>::from_xyzw(M, -M, M, M),
+                          xform::quat<T>::from_xyzw(M, M * T(0.5), 0, -M), xform::quat<T>::from_xyzw(-M, M, M, 1)}) {
+        const xform::vec3<T> v = xform::rotation_vector(q);
+        const xt::lvec3 want = ref_rotation_vector(q);
+        EXPECT_LE(max_err(v, want) / xt::eps<T>(), 8) << q;  // the log's bound (docs/accuracy.md)
+        EXPECT_TRUE(same_bits(xform::so3::log(q), v)) << q;
+        EXPECT_LE(std::fabs(ld(xform::angle(q)) - xt::length(want)) / xt::eps<T>(), 4) << q;
+        const xform::vec3<T> a = xform::axis(q);
+        EXPECT_LE(max_err(a, want / xt::length(want)) / xt::eps<T>(), 2) << q;
+    }
+}
+
+TYPED_TEST(RotationExtremes, LogOfASubnormalQuaternion) {
+    using T = TypeParam;
+    const T d = std::numeric_limits<T>::denorm_min();
+    // (-1, -1, 0, -3) d: exact, |v| = sqrt(2) d is not representable; the angle is 2 atan2(sqrt 2, 3).
+    for (const auto& q : {xform::quat<T>::from_xyzw(-d, -d, 0, -3 * d), xform::quat<T>::from_xyzw(5 * d, 0, -7 * d, d),
+                          xform::quat<T>::from_xyzw(d, d, d, 0), xform::quat<T>::from_xyzw(3 * d, 0, 0, T(1e-30))}) {
+        const xform::vec3<T> v = xform::rotation_vector(q);
+        const xt::lvec3 want = ref_rotation_vector(q);
+        EXPECT_LE(max_err(v, want) / xt::eps<T>(), 8) << q;
+        EXPECT_TRUE(same_bits(xform::so3::log(q), v)) << q;
+        EXPECT_LE(std::fabs(ld(xform::angle(q)) - xt::length(want)) / xt::eps<T>(), 4) << q;
+        EXPECT_LE(max_err(xform::axis(q), want / xt::length(want)) / xt::eps<T>(), 2) << q;
+    }
+    const ld want_angle = 2 * std::atan2(std::sqrt(2.0L), 3.0L);
+    EXPECT_LE(std::fabs(ld(xform::angle(xform::quat<T>::from_xyzw(-d, -d, 0, -3 * d))) - want_angle) / xt::eps<T>(), 4);
+}
+
+TYPED_TEST(RotationExtremes, NaNWithAZeroVectorPartGivesNaN) {
+    using T = TypeParam;
+    const T nan = std::numeric_limits<T>::quiet_NaN();
+    for (const auto& q : {xform::quat<T>::from_xyzw(0, 0, 0, nan), xform::quat<T>::from_xyzw(-0.0, 0, 0, nan)}) {
+        const xform::vec3<T> v = xform::rotation_vector(q);
+        EXPECT_TRUE(std::isnan(v.x) && std::isnan(v.y) && std::isnan(v.z)) << v;
+        const xform::vec3<T> s = xform::so3::log(q);
+        EXPECT_TRUE(std::isnan(s.x) && std::isnan(s.y) && std::isnan(s.z)) << s;
+        EXPECT_TRUE(std::isnan(xform::angle(q)));
+    }
+    // The identity and the zero quaternion still give +0 exactly.
+    for (const auto& q : {xform::quat<T>(), xform::quat<T>::from_xyzw(0, 0, 0, 0), xform::quat<T>::from_xyzw(0, 0, 0, -5)}) {
+        const xform::vec3<T> v = xform::rotation_vector(q);
+        EXPECT_TRUE(same_bits(v, xform::vec3<T>())) << q;
+    }
+}
+
+TYPED_TEST(RotationExtremes, InfiniteVectorPartGivesNaNLogAndTheLimitAngle) {
+    using T = TypeParam;
+    const T inf = std::numeric_limits<T>::infinity();
+    const xform::quat<T> q = xform::quat<T>::from_xyzw(inf, 0, 0, 1);
+    const xform::vec3<T> v = xform::rotation_vector(q);
+    EXPECT_TRUE(std::isnan(v.x)) << v;
+    EXPECT_EQ(xform::angle(q), T(2) * std::atan2(inf, T(1)));  // pi, the limit
+    EXPECT_TRUE(std::isnan(xform::axis(q).x));
+}
+
+TYPED_TEST(RotationExtremes, ExpOfHugeRotationVectorsStaysUnit) {
+    using T = TypeParam;
+    const T M = std::numeric_limits<T>::max();
+    const T big = T(1) / std::numeric_limits<T>::min();  // sin(theta/2) / theta subnormal above this
+    xt::rng g(20261224u);
+    for (int i = 0; i < 2000; ++i) {
+        const T s = i == 0 ? M : static_cast<T>(xt::uniform_t<double>(g, double(big), double(M)));
+        const xt::lvec3 dir = xt::normalize(xt::lvec3{xt::uniform_t<ld>(g, -1, 1), xt::uniform_t<ld>(g, -1, 1), xt::uniform_t<ld>(g, -1, 1)});
+        const xform::vec3<T> r(T(dir.x * s * ld(0.57)), T(dir.y * s * ld(0.57)), T(dir.z * s * ld(0.57)));
+        const xform::quat<T> q = xform::quat_from_rotation_vector(r);
+        // The angle of a huge r is ill-conditioned (|r| rounded by 1/2 ulp moves sin(|r|/2) by up
+        // to |r| eps / 4 radians): the reference takes T's rounded |r| = length(r), exactly as
+        // the tested code does, and evaluates the formula from there in long double.
+        const ld t = ld(xform::length(r));
+        const xt::lquat want = xt::make_lquat(xt::to_ld(r) * (std::sin(t / 2) / t), std::cos(t / 2));
+        EXPECT_LE(std::fabs(1 - xt::norm(xt::to_ld(q))) / xt::eps<T>(), 2) << r;
+        EXPECT_LE(std::fabs(ld(q.w) - want.w) / xt::eps<T>(), 4) << r;
+        EXPECT_LE(max_err(q.vec(), want.vec()) / xt::eps<T>(), 4) << r;
+        EXPECT_TRUE(same_bits(xform::so3::exp(r), q)) << r;
+        const xform::mat3<T> m = xform::mat3_from_rotation_vector(r);
+        const xt::lmat3 mw = xt::to_lmat3(want);
+        for (int c = 0; c < 3; ++c) EXPECT_LE(max_err(m[c], mw.c[c]) / xt::eps<T>(), 8) << r;
+    }
+    // Beyond the largest T: NaN.
+    const xform::quat<T> q = xform::quat_from_rotation_vector(xform::vec3<T>(M, M, 0));
+    EXPECT_TRUE(std::isnan(q.w) && std::isnan(q.x));
+}
+
+} // namespace
