@@ -1,7 +1,7 @@
 // The x86 SIMD kernels (include/xform/detail/simd*.hpp) against the scalar reference paths they
-// replace at run time (detail::mul_scalar in mat.hpp),
+// replace at run time (detail::mul_scalar in mat.hpp, detail::inverse_scalar in inverse.hpp),
 // called directly, and against long double references: seeded random inputs, then edge inputs
-// (zeros, NaN, infinity, subnormals). Built at every level: where the level
+// (zeros, NaN, infinity, subnormals, singular matrices). Built at every level: where the level
 // is scalar (XFORM_NO_SIMD, no SSE2) only the level name and the scalar paths are checked.
 //
 // Bitwise: the product kernels compute the scalar reference's sums in the same order, one
@@ -16,6 +16,7 @@
 #include <limits>
 #include <string>
 
+#include <xform/inverse.hpp>
 #include <xform/mat.hpp>
 
 #include "ref4.hpp"
@@ -117,6 +118,17 @@ void for_each_edge_matrix(xt::rng& r, F&& f) {
     f(m4::identity());
 }
 
+int count_nonfinite(const m4& m) {
+    int n = 0;
+    for (int k = 0; k < 16; ++k) n += std::isfinite(m.data()[k]) ? 0 : 1;
+    return n;
+}
+int count_nan(const m4& m) {
+    int n = 0;
+    for (int k = 0; k < 16; ++k) n += std::isnan(m.data()[k]) ? 1 : 0;
+    return n;
+}
+
 #endif // XFORM_SIMD_X86
 
 } // namespace
@@ -139,7 +151,10 @@ TEST(Simd, ConstantEvaluationUsesTheScalarPath) {
     static_assert(p[1].x == 8.0f && p[2].z == 16.0f && p[3].w == 1.0f, "constexpr mat4 product");
     constexpr v4 v = a * v4(1, 1, 1, 1);
     static_assert(v.x == 4.0f && v.y == 3.0f && v.z == 5.0f && v.w == 1.0f, "constexpr mat4 * vec4");
+    constexpr m4 bi = xform::inverse(b);
+    static_assert(bi[0].x == 0.5f && bi[1].y == 0.25f && bi[2].z == 0.125f && bi[3].w == 1.0f, "constexpr mat4 inverse");
     EXPECT_EQ(p, xform::detail::mul_scalar(a, b));
+    EXPECT_EQ(bi, xform::detail::inverse_scalar(b));
 }
 
 #if !XFORM_SIMD_X86
@@ -152,8 +167,10 @@ TEST(Simd, PublicFunctionsAreTheScalarPathsWithoutKernels) {
         const v4 v = random_v4(r);
         const m4 p = a * b, ps = xform::detail::mul_scalar(a, b);
         const v4 q = a * v, qs = xform::detail::mul_scalar(a, v);
+        const m4 x = xform::inverse(a), xs = xform::detail::inverse_scalar(a);
         EXPECT_TRUE(same_bits(p.data(), ps.data(), 16));
         EXPECT_TRUE(same_bits(q.data(), qs.data(), 4));
+        EXPECT_TRUE(same_bits(x.data(), xs.data(), 16));
     }
 }
 
@@ -167,8 +184,10 @@ TEST(Simd, PublicFunctionsCallTheKernelsAtRunTime) {
         const v4 v = random_v4(r);
         const m4 p = a * b, ps = xform::detail::mul_simd(a, b);
         const v4 q = a * v, qs = xform::detail::mul_simd(a, v);
+        const m4 x = xform::inverse(a), xs = xform::detail::inverse_simd(a);
         EXPECT_TRUE(same_bits(p.data(), ps.data(), 16));
         EXPECT_TRUE(same_bits(q.data(), qs.data(), 4));
+        EXPECT_TRUE(same_bits(x.data(), xs.data(), 16));
     }
 }
 
@@ -255,6 +274,87 @@ TEST(Simd, ProductsOfEdgeInputsMatchTheScalarReference) {
         ++cases;
     });
     EXPECT_GT(cases, 100);
+}
+
+// The inverse kernel: the same forward-error bound as the scalar adjugate (test_inverse.cpp,
+// 4 cond_inf eps up to condition 1e3), and close to the scalar path (not bitwise: det is formed
+// as row 0 of m times column 0 of the adjugate, the scalar path by Laplace expansion).
+TEST(Simd, Mat4InverseWithinConditionTimesEps) {
+    SCOPED_TRACE(xt::seed_trace());
+    xt::rng r(5);
+    ld worst = 0, worst_scalar = 0;
+    for (int i = 0; i < 3000; ++i) {
+        const m4 m = random_m4(r);
+        const xt::lmat4 a = xt::to_lmatn(m);
+        const ld cond = xt::cond_inf(a);
+        if (cond * xt::eps<float>() > 1e-3L) continue;
+        const xt::lmat4 ref = xt::inverse(a);
+        worst = std::fmax(worst, xt::rel_error(ref, xform::detail::inverse_simd(m)) / (cond * xt::eps<float>()));
+        worst_scalar = std::fmax(worst_scalar, xt::rel_error(ref, xform::detail::inverse_scalar(m)) / (cond * xt::eps<float>()));
+    }
+    for (int k = 0; k <= 3; ++k)
+        for (int i = 0; i < 300; ++i) {
+            const m4 m = xt::from_lmatn<float, 4>(xt::matrix_with_condition<4>(r, std::pow(10.0L, k)));
+            const xt::lmat4 a = xt::to_lmatn(m);
+            const ld cond = xt::cond_inf(a);
+            const xt::lmat4 ref = xt::inverse(a);
+            worst = std::fmax(worst, xt::rel_error(ref, xform::detail::inverse_simd(m)) / (cond * xt::eps<float>()));
+            worst_scalar = std::fmax(worst_scalar, xt::rel_error(ref, xform::detail::inverse_scalar(m)) / (cond * xt::eps<float>()));
+        }
+    std::printf("[measured] simd mat4 inverse (%s): worst forward error %.3Lf cond_inf eps (scalar path %.3Lf)\n",
+                xform::simd_level_name, worst, worst_scalar);
+    EXPECT_LE(worst, 4.0L);
+}
+
+// The documented edges of inverse(mat4): exactly singular -> every entry infinite or NaN; NaN
+// anywhere -> all NaN; the identity and exact diagonals -> exact.
+TEST(Simd, Mat4InverseKeepsTheDocumentedEdges) {
+    EXPECT_EQ(count_nonfinite(xform::detail::inverse_simd(m4::zero())), 16);
+    const m4 dup4({1, 2, 3, 4}, {2, -1, 0, 1}, {1, 2, 3, 4}, {0, 1, 1, 2});
+    EXPECT_EQ(count_nonfinite(xform::detail::inverse_simd(dup4)), 16);
+    const m4 rank3 = m4::from_rows({1, 0, 2, 1}, {0, 1, 1, -1}, {1, 1, 0, 0}, {0, -1, 2, 1});
+    ASSERT_EQ(xform::determinant(rank3), 0.0f);
+    EXPECT_EQ(count_nonfinite(xform::detail::inverse_simd(rank3)), 16);
+    EXPECT_EQ(count_nonfinite(xform::detail::inverse_scalar(rank3)), 16);
+    xt::rng r(6);
+    for (int k = 0; k < 16; ++k) {
+        m4 m = random_m4(r);
+        m.data()[k] = kNan;
+        EXPECT_EQ(count_nan(xform::detail::inverse_simd(m)), 16) << "NaN at " << k;
+        EXPECT_EQ(count_nan(xform::detail::inverse_scalar(m)), 16) << "NaN at " << k;
+    }
+    EXPECT_EQ(xform::detail::inverse_simd(m4::identity()), m4::identity());
+    const m4 d = m4::diagonal({2, -4, 0.125f, 1});
+    EXPECT_EQ(xform::detail::inverse_simd(d), m4::diagonal({0.5f, -0.25f, 8, 1}));
+    // A scaled rigid transform: exact where the scalar path is exact.
+    const m4 t = m4::from_rows({0, -2, 0, 3}, {2, 0, 0, -1}, {0, 0, 2, 5}, {0, 0, 0, 1});
+    EXPECT_EQ(xform::detail::inverse_simd(t), xform::detail::inverse_scalar(t));
+}
+
+// Infinities and subnormals. An infinite entry is not a documented edge of inverse(mat4) (only NaN
+// is): the adjugate then holds inf - inf, and which entries come out NaN, infinite or zero depends
+// on the order of the sums, so the kernel and the scalar path differ there; both give a result
+// with non-finite entries (the kernel: all NaN, its det is inf - inf), never a finite one. A
+// subnormal or zero entry: the kernel is non-finite exactly where the scalar path is.
+TEST(Simd, Mat4InverseOfInfAndSubnormalInputsMatchesTheScalarPath) {
+    xt::rng r(7);
+    for (float sp : {kInf, -kInf})
+        for (int k = 0; k < 16; ++k) {
+            m4 m = random_m4(r);
+            m.data()[k] = sp;
+            EXPECT_GT(count_nonfinite(xform::detail::inverse_simd(m)), 0) << m;
+            EXPECT_GT(count_nonfinite(xform::detail::inverse_scalar(m)), 0) << m;
+        }
+    for (float sp : {kSub, -kSub, 0.0f})
+        for (int k = 0; k < 16; ++k) {
+            m4 m = random_m4(r);
+            m.data()[k] = sp;
+            const m4 s = xform::detail::inverse_simd(m), ref = xform::detail::inverse_scalar(m);
+            EXPECT_EQ(count_nonfinite(s), count_nonfinite(ref)) << m << "\nsimd " << s << "\nscalar " << ref;
+            EXPECT_EQ(count_nan(s), count_nan(ref)) << m << "\nsimd " << s << "\nscalar " << ref;
+        }
+    m4 sub = m4::diagonal({kSub, kSub, kSub, kSub});  // det underflows to 0: every entry non-finite
+    EXPECT_EQ(count_nonfinite(xform::detail::inverse_simd(sub)), count_nonfinite(xform::detail::inverse_scalar(sub)));
 }
 
 #endif // XFORM_SIMD_X86

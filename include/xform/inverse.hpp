@@ -70,6 +70,21 @@ XFORM_HD constexpr adjugate4<T> adjugate(const mat4<T>& m) noexcept {
     return {mat4<T>::from_rows(r0, r1, r2, r3), det};
 }
 
+// The scalar reference of the 4x4 inverse, always compiled; the SSE kernel of
+// detail/simd_mat4.hpp computes the same adjugate (tests/test_simd.cpp compares them).
+template <class T>
+XFORM_HD constexpr mat4<T> inverse_scalar(const mat4<T>& m) noexcept {
+    const adjugate4<T> a = adjugate(m);
+    return a.adj * (T(1) / a.det);
+}
+#if XFORM_SIMD_X86
+XFORM_INLINE mat4<float> inverse_simd(const mat4<float>& m) noexcept {
+    mat4<float> r(uninit);
+    simd::mat4_inverse(m.data(), r.data());
+    return r;
+}
+#endif
+
 // Frobenius norm of a matrix whose entries are at most about 1 in magnitude (no scaling needed).
 template <class M>
 XFORM_HD inline typename M::value_type frobenius_unscaled(const M& m) noexcept {
@@ -82,9 +97,12 @@ XFORM_HD inline typename M::value_type frobenius_unscaled(const M& m) noexcept {
 
 /// Inverse by the adjugate; accuracy, range and singular input as for the 2x2 inverse.
 template <class T>
-[[nodiscard]] XFORM_HD constexpr mat4<T> inverse(const mat4<T>& m) noexcept {
-    const detail::adjugate4<T> a = detail::adjugate(m);
-    return a.adj * (T(1) / a.det);
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat4<T> inverse(const mat4<T>& m) noexcept {
+#if XFORM_SIMD_X86
+    if constexpr (std::is_same_v<T, float>)
+        if (!XFORM_IS_CONSTANT_EVALUATED()) return detail::inverse_simd(m);
+#endif
+    return detail::inverse_scalar(m);
 }
 
 namespace detail {

@@ -1,9 +1,10 @@
 // xform: internals. x86 kernels of the float mat4 operations, on the column-major storage of
 // mat.hpp (16 floats, 4-byte aligned: unaligned loads and stores only).
 //
-// Each kernel computes what the scalar reference in mat.hpp computes, term for term in the same
-// order: the products sum_k a[k] * b[j][k] as ((a0 b0 + a1 b1) + a2 b2) + a3 b3 (with FMA: one
-// product, then three fused multiply-adds). See tests/test_simd.cpp.
+// Each kernel computes what the scalar reference in mat.hpp / inverse.hpp computes, term for term
+// in the same order: the products sum_k a[k] * b[j][k] as ((a0 b0 + a1 b1) + a2 b2) + a3 b3 (with
+// FMA: one product, then three fused multiply-adds), the inverse as the adjugate from the 2x2
+// minors of columns (a, b) and (c, d) times 1 / det (one division, no rcpps). See tests/test_simd.cpp.
 #ifndef XFORM_DETAIL_SIMD_MAT4_HPP
 #define XFORM_DETAIL_SIMD_MAT4_HPP
 
@@ -76,6 +77,56 @@ XFORM_INLINE void mat4_mul(const float* a, const float* b, float* out) noexcept 
     }
     for (int j = 0; j < 4; ++j) _mm_storeu_ps(out + 4 * j, r[j]);
 #endif
+}
+
+/// out = the inverse of m by the adjugate, as detail::adjugate (inverse.hpp) computes it: the 2x2
+/// minors s_kl of columns (a, b) and t_kl of (c, d), the cofactors from them, det = row 0 of m
+/// times column 0 of the adjugate, and the adjugate times 1 / det. Each vector below holds one
+/// column of the result: lanes (r0, r1, r2, r3)[j] of the adjugate's rows, r0 and r1 from b, a
+/// and the t minors, r2 and r3 from d, c and the s minors.
+XFORM_INLINE void mat4_inverse(const float* m, float* out) noexcept {
+    const __m128 a = _mm_loadu_ps(m), b = _mm_loadu_ps(m + 4), c = _mm_loadu_ps(m + 8), d = _mm_loadu_ps(m + 12);
+    const __m128 ab_xy = _mm_unpacklo_ps(a, b);  // (a.x, b.x, a.y, b.y)
+    const __m128 cd_xy = _mm_unpacklo_ps(c, d);  // (c.x, d.x, c.y, d.y)
+    const __m128 ab_zw = _mm_unpackhi_ps(a, b);  // (a.z, b.z, a.w, b.w)
+    const __m128 cd_zw = _mm_unpackhi_ps(c, d);  // (c.z, d.z, c.w, d.w)
+    // P_k = (c_k, c_k, a_k, a_k), Q_k = (d_k, d_k, b_k, b_k): F_kl = P_k Q_l - P_l Q_k is
+    // (t_kl, t_kl, s_kl, s_kl).
+    const __m128 px = _mm_shuffle_ps(cd_xy, ab_xy, _MM_SHUFFLE(0, 0, 0, 0));
+    const __m128 qx = _mm_shuffle_ps(cd_xy, ab_xy, _MM_SHUFFLE(1, 1, 1, 1));
+    const __m128 py = _mm_shuffle_ps(cd_xy, ab_xy, _MM_SHUFFLE(2, 2, 2, 2));
+    const __m128 qy = _mm_shuffle_ps(cd_xy, ab_xy, _MM_SHUFFLE(3, 3, 3, 3));
+    const __m128 pz = _mm_shuffle_ps(cd_zw, ab_zw, _MM_SHUFFLE(0, 0, 0, 0));
+    const __m128 qz = _mm_shuffle_ps(cd_zw, ab_zw, _MM_SHUFFLE(1, 1, 1, 1));
+    const __m128 pw = _mm_shuffle_ps(cd_zw, ab_zw, _MM_SHUFFLE(2, 2, 2, 2));
+    const __m128 qw = _mm_shuffle_ps(cd_zw, ab_zw, _MM_SHUFFLE(3, 3, 3, 3));
+    const __m128 f01 = _mm_sub_ps(_mm_mul_ps(px, qy), _mm_mul_ps(py, qx));
+    const __m128 f02 = _mm_sub_ps(_mm_mul_ps(px, qz), _mm_mul_ps(pz, qx));
+    const __m128 f03 = _mm_sub_ps(_mm_mul_ps(px, qw), _mm_mul_ps(pw, qx));
+    const __m128 f12 = _mm_sub_ps(_mm_mul_ps(py, qz), _mm_mul_ps(pz, qy));
+    const __m128 f13 = _mm_sub_ps(_mm_mul_ps(py, qw), _mm_mul_ps(pw, qy));
+    const __m128 f23 = _mm_sub_ps(_mm_mul_ps(pz, qw), _mm_mul_ps(pw, qz));
+    // K' = (b_k, a_k, d_k, c_k): the factors of the cofactors, lane by lane.
+    const __m128 xs = _mm_shuffle_ps(ab_xy, cd_xy, _MM_SHUFFLE(0, 1, 0, 1));
+    const __m128 ys = _mm_shuffle_ps(ab_xy, cd_xy, _MM_SHUFFLE(2, 3, 2, 3));
+    const __m128 zs = _mm_shuffle_ps(ab_zw, cd_zw, _MM_SHUFFLE(0, 1, 0, 1));
+    const __m128 ws = _mm_shuffle_ps(ab_zw, cd_zw, _MM_SHUFFLE(2, 3, 2, 3));
+    const __m128 odd = _mm_castsi128_ps(_mm_set_epi32(int(0x80000000u), 0, int(0x80000000u), 0));   // -(lanes 1, 3)
+    const __m128 even = _mm_castsi128_ps(_mm_set_epi32(0, int(0x80000000u), 0, int(0x80000000u)));  // -(lanes 0, 2)
+    const __m128 c0 = flip_sign(_mm_add_ps(_mm_sub_ps(_mm_mul_ps(ys, f23), _mm_mul_ps(zs, f13)), _mm_mul_ps(ws, f12)), odd);
+    const __m128 c1 = flip_sign(_mm_add_ps(_mm_sub_ps(_mm_mul_ps(xs, f23), _mm_mul_ps(zs, f03)), _mm_mul_ps(ws, f02)), even);
+    const __m128 c2 = flip_sign(_mm_add_ps(_mm_sub_ps(_mm_mul_ps(xs, f13), _mm_mul_ps(ys, f03)), _mm_mul_ps(ws, f01)), odd);
+    const __m128 c3 = flip_sign(_mm_add_ps(_mm_sub_ps(_mm_mul_ps(xs, f12), _mm_mul_ps(ys, f02)), _mm_mul_ps(zs, f01)), even);
+    // det = (m * adj)[0][0] = row 0 of m . column 0 of the adjugate, in every lane.
+    const __m128 row0 = _mm_movelh_ps(ab_xy, cd_xy);  // (a.x, b.x, c.x, d.x)
+    __m128 p = _mm_mul_ps(row0, c0);
+    p = _mm_add_ps(p, _mm_shuffle_ps(p, p, _MM_SHUFFLE(1, 0, 3, 2)));
+    p = _mm_add_ps(p, _mm_shuffle_ps(p, p, _MM_SHUFFLE(2, 3, 0, 1)));
+    const __m128 inv_det = _mm_div_ps(_mm_set1_ps(1.0f), p);
+    _mm_storeu_ps(out, _mm_mul_ps(c0, inv_det));
+    _mm_storeu_ps(out + 4, _mm_mul_ps(c1, inv_det));
+    _mm_storeu_ps(out + 8, _mm_mul_ps(c2, inv_det));
+    _mm_storeu_ps(out + 12, _mm_mul_ps(c3, inv_det));
 }
 
 } // namespace simd
