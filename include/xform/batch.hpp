@@ -31,7 +31,7 @@
 //  - No allocation, no exceptions, no preconditions checked: every function is noexcept.
 //  - Except the trigonometric kernels (float): euler_to_mat3s, euler_to_quats,
 //    quats_from_rotation_vectors and mat3s_from_rotation_vectors compute their sines and cosines
-//    with a vectorized polynomial (detail/sincos.hpp, at most 1.55 ulp) instead of std::sin and
+//    with a vectorized polynomial (detail/sincos.hpp, at most 1.56 ulp) instead of std::sin and
 //    std::cos, so they agree with euler_to_mat3, euler_to_quat, quat_from_rotation_vector and
 //    mat3_from_rotation_vector within a few eps (stated at each), not bitwise; their double
 //    overloads are the scalar functions in a loop. Their out must not overlap in.
@@ -374,7 +374,7 @@ XFORM_VECTORIZE inline void exp_mat3_block(const vec3<float>* in, const float* k
 
 /// out[i] = euler_to_mat3(order, in[i]) for i < n (euler.hpp), for any of the 24 orders. float:
 /// the sines and cosines of a block of angles are computed together by a vectorized polynomial
-/// kernel (detail/sincos.hpp: at most 1.55 ulp measured against long double for |angle| <= 8192;
+/// kernel (detail/sincos.hpp: at most 1.56 ulp measured against long double for |angle| <= 8192;
 /// beyond that, std::sin and std::cos), and the product of the three axis rotations is multiplied
 /// out per order. Accuracy (tests/test_batch_trig.cpp, all 24 orders, random and edge angles):
 /// entries within 3 eps (absolute; measured 1.5) of the long double rotation and within 3 eps

@@ -28,7 +28,8 @@
 // Measured error against sinl / cosl of the float input (long double): over every float of
 // [-pi, pi] (tests/sweep_sincos.cpp) sin 1.415 ulp (at 0.811314046) and cos 1.551 ulp (at
 // 2.37077618) with FMA contraction (-march=x86-64-v3), sin 1.429 / cos 1.551 without
-// (-march=x86-64, -ffp-contract=off); over every 1009th float of [-8192, 8192] at most 1.49 ulp.
+// (-march=x86-64, -ffp-contract=off); over every 7th float of [-8192, 8192] sin 1.560 ulp (at
+// 922.822876) and cos 1.547 ulp (at 3.92391896).
 // tests/test_batch_trig.cpp asserts 2 ulp on strided sweeps of both ranges and the edges.
 #ifndef XFORM_DETAIL_SINCOS_HPP
 #define XFORM_DETAIL_SINCOS_HPP
