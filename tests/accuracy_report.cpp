@@ -3,6 +3,9 @@
 // transforms), for xform and GLM, float and double, from the same sweeps that
 // tests/test_{rotation,euler,lie,interp,transform}_accuracy.cpp assert.
 // Run: cmake --build build --target accuracy_md
+// The committed docs/accuracy.md is generated from a plain default configure (`cmake -S . -B build
+// -G Ninja`, no flags: the default compiler, no optimization or -march flags, so no FMA
+// contraction); other configurations give slightly different figures, all within the bounds.
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -78,6 +81,9 @@ int main(int argc, char** argv) {
           "tests/test_interp_accuracy.cpp, tests/test_transform_accuracy.cpp); do not edit it by hand.\n"
           "\n"
           "Regenerate: `cmake --build build --target accuracy_md` (tests/accuracy_report.cpp writes this file)\n"
+          "from a plain default configure (`cmake -S . -B build -G Ninja`, no flags: the default compiler\n"
+          "without optimization or -march flags, so no FMA contraction), the configuration the committed\n"
+          "file comes from; other configurations give slightly different figures, all within the bounds.\n"
           "\n"
           "## How the figures are measured\n"
           "\n"
@@ -149,8 +155,8 @@ int main(int argc, char** argv) {
           "and `glm::squad` on the same sign-aligned inputs, up to sign; `normalize(lerp(a, b, t))` of\n"
           "gtx/dual_quaternion for the blend, whose normalize only divides by |real| (the dual part's\n"
           "component along real, which no point sees, is removed in long double before comparing); GLM has\n"
-          "no ScLERP and no rotation spline. A figure marked (over) exceeds its bound (a known violation): its\n"
-          "assertion is disabled in the test file, which names the violation.\n"
+          "no ScLERP and no rotation spline. A figure marked (over) would exceed its bound: the tests fail\n"
+          "on it (none is).\n"
           "\n";
     table(os, xt::acc::measure_interp<float>(), xt::acc::measure_interp<double>());
     os << "\n"

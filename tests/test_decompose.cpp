@@ -246,8 +246,13 @@ TYPED_TEST(Decompose, AccuracyAgainstTheLongDoubleGramSchmidt) {
         record_measured("decompose shear vs long double (relative to max(1, |h|))" + tail, shr.err);
         record_measured("decompose shear vs long double (relative to max(1, |h|)) / kappa" + tail, shr_k.err);
         EXPECT_LE(rot.err, 8) << g.name << rot.where;
-        EXPECT_LE(scl_k.err, 4) << g.name << scl_k.where;
-        EXPECT_LE(shr_k.err, 4) << g.name << shr_k.where;
+        // (4 + 2 h) kappa eps for shears up to h: the earlier axes' tilt out of their span (2 u
+        // kappa_j, the first pass's rounding) times the column's component along them (|h| s_k);
+        // derivation in tests/support/transform_accuracy.hpp. 4.64 (scale) and 4.05 (shear)
+        // measured for h = 10 (GCC -O1 -ffp-contract=off -DXFORM_NO_SIMD, double)
+        const ld bound_k = 4 + 2 * g.shear;
+        EXPECT_LE(scl_k.err, bound_k) << g.name << scl_k.where;
+        EXPECT_LE(shr_k.err, bound_k) << g.name << shr_k.where;
     }
 }
 

@@ -442,7 +442,9 @@ TYPED_TEST(DualQuat, TransformPointMatchesRigid) {
                            xt::eps<T>(),
                        [&] { return str(i); });
     }
-    check<T>("transform_point vs long double R p + t, / max(1, |p| + |t|)", w_p, 3.25);  // GCC 2.22 / 2.24, Clang 2.84 / 2.26
+    // 8.5: the rounding count of the formula (tests/support/transform_accuracy.hpp), 16.64 u;
+    // GCC 2.22 / 2.24, Clang 2.84 / 2.26 here, 3.82 (double, Clang -O1 -ffp-contract=off, |p| 100)
+    check<T>("transform_point vs long double R p + t, / max(1, |p| + |t|)", w_p, 8.5);
     check<T>("transform_point vs rigid's transform_point", w_rig, 2.75);  // GCC 2.35 / 2.22, Clang 2.47 / 2.35
     check<T>("transform_vector vs long double R v", w_v, 3.75);  // GCC 2.99 / 2.72, Clang 3.30 / 2.81
     check<T>("q (1 + eps p) combined_conjugate(q) vs R p + t", w_sandwich, 2);  // GCC 1.38 / 1.55, Clang 1.75 / 1.61
@@ -859,8 +861,16 @@ TYPED_TEST(DualQuat, BlendOfTwoIsReparametrizedSclerp) {
     check<T>("blend(a, b, t) rotation vs reparametrized long double ScLERP", w_rot, 2.25);  // GCC 1.81 / 2.00, Clang 1.94 / 2.01
     check<T>("blend(a, b, t) translation vs reparametrized ScLERP, / scale", w_t, 1.5);  // GCC 0.83 / 1.05, Clang 0.81 / 1.14
     check<T>("blend(a, b, t).real vs nlerp(a.real, b.real, t)", w_nlerp, 0.5);  // GCC 0.00 / 0.00, Clang 0.00 / 0.00
-    check<T>("blend(a, b, t) vs long double normalize((1 - t) a + t b')", w_def, 1);  // GCC 0.50 / 0.68, Clang 0.58 / 0.68
-    check<T>("blend(a, b, t) vs blend({a, b}, {1 - t, t}, 2)", w_arr, 0.75);  // GCC 0.44 / 0.00, Clang 0.00 / 0.00
+    // 4.75: the sum's rounding (3 u / |s|, |s| >= 1/sqrt(2)) plus normalize's 5 u
+    // (tests/support/interp_accuracy.hpp); GCC 0.50 / 0.68, Clang 0.58 / 0.68 here, 1.25 with
+    // translations of 1e-3 (no FMA)
+    check<T>("blend(a, b, t) vs long double normalize((1 - t) a + t b')", w_def, 4.75);
+    // The same formula; only a compiler's multiply-add contraction differs between the two: one
+    // product rounded or not (u t |b| / |s| <= sqrt(2) u), then normalize of the nearby sums, whose
+    // reciprocal may round one ulp apart (2 u) and whose final products each round (2 u): 5.41 u
+    // = 2.71 eps (was 0.75: 0.76 at XFORM_TEST_SEED=2, double, GCC -O2 -march=x86-64-v3).
+    // Measured GCC 0.44 / 0.00, Clang 0.00 / 0.00 (default seed)
+    check<T>("blend(a, b, t) vs blend({a, b}, {1 - t, t}, 2)", w_arr, 2.75);
     check<T>("blend(a, b, 1/2) vs long double ScLERP at 1/2", w_half, 1.75);  // GCC 1.43 / 1.49, Clang 1.43 / 1.43
     check<T>("blend(a, b, t) unit errors", w_unit, 1.75);  // GCC 1.33 / 1.33, Clang 1.33 / 1.37
     check<T>("blend(a, b, 1) vs b' (sign aligned)", w_end, 0.75);  // GCC 0.55 / 0.52, Clang 0.39 / 0.45
@@ -911,7 +921,11 @@ TYPED_TEST(DualQuat, BlendManyMatchesLongDouble) {
         for (dq& q : neg) q = -q;
         expect_same_up_to_fma(xform::blend(neg.data(), ws.data(), count), -s, sc, 2, str(i));
     }
-    check<T>("blend(count, weights) vs long double, / max(1, sum |t|)", w_def, 0.75);  // GCC 0.53 / 0.53, Clang 0.52 / 0.55
+    // The sum's n u sum |w_i| / |s| plus normalize's 5 u (tests/support/interp_accuracy.hpp):
+    // 5.25 for the skinning case (n = 4, weights >= 0, rotations within 1 rad, |s| >= 0.735);
+    // GCC 0.53 / 0.53, Clang 0.52 / 0.55 here (up to 6 bones, translations up to 10 in the
+    // scale), 1.07 in the sweep with translations of 1e-3
+    check<T>("blend(count, weights) vs long double, / max(1, sum |t|)", w_def, 5.25);
     check<T>("blend unit errors", w_unit, 1.5);  // GCC 1.27 / 1.30, Clang 1.25 / 1.20
     check<T>("blend with weights times 3 vs with weights", w_scale3, 1.25);  // GCC 0.89 / 0.94, Clang 0.75 / 0.99
     // edges: nothing to blend, a zero blend, one input, NaN weight

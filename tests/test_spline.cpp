@@ -177,7 +177,11 @@ TYPED_TEST(Spline, SquadWithinEpsOfLongDouble) {
     }
     record_measured(std::string("squad vs long double, ") + type_name<T>() + " (" + w.where + ")", w.err);
     record_measured(std::string("squad |1 - |q||, ") + type_name<T>() + " (" + unit.where + ")", unit.err);
-    EXPECT_LE(w.err, 3) << w.where;        // measured 2.34 (float), 2.19 (double) over 41 seeds and 4 builds (GCC, Clang; FMA contracted or not)
+    // 6: the two inner slerps' 3 eps pass through the outer slerp with weights 1 - h and h (at
+    // most 3), plus its own 3 (tests/support/interp_accuracy.hpp); measured 2.34 (float), 2.19
+    // (double) over 41 seeds and 4 builds, 3.01 to 3.46 in the accuracy sweep
+    // (GCC -O1 -ffp-contract=off; other seeds)
+    EXPECT_LE(w.err, 6) << w.where;
     EXPECT_LE(unit.err, 3.5) << unit.where;  // measured 2.62 (float), 2.39 (double)
 }
 

@@ -32,7 +32,7 @@
 // slowly near a repeated eigenvalue), and one power step with M then damps the rounding of the
 // rotations. The mean is accurate to about eps / gap radians, gap = (lambda_1 - lambda_2) /
 // trace(M): measured within 2 eps of a long double Markley mean for gap >= 0.5, and error * gap
-// within 2.1 eps for every spread (tests/test_average.cpp).
+// up to 3.5 eps for every spread (tests/test_average.cpp and the accuracy sweep assert 4).
 #ifndef XFORM_AVERAGE_HPP
 #define XFORM_AVERAGE_HPP
 
@@ -322,8 +322,8 @@ XFORM_HD inline geodesic_mean_result<T> karcher_mean(const quat<T>* q, std::size
 /// whatever its weight, gives a NaN mean (`not_finite`); a top eigenvalue repeated to within
 /// sqrt(eps) of the trace gives a unit but (nearly) arbitrary member of its eigenspace, with
 /// `ill_defined` (two rotations of equal weight pi apart, four mutually pi apart). The result is
-/// accurate to about eps / eigenvalue_gap radians (2.1 eps / gap measured). Weights of any
-/// magnitude (denormal to the largest finite) are scaled exactly by a power of two; `w` may be
+/// accurate to about eps / eigenvalue_gap radians (up to 3.5 eps / gap measured, 4 asserted).
+/// Weights of any magnitude (denormal to the largest finite) are scaled exactly by a power of two; `w` may be
 /// null when count is 0. O(count), no allocation.
 template <class T>
 [[nodiscard]] XFORM_HD inline mean_rotation_result<T> mean_rotation(const quat<T>* q, const type_identity_t<T>* w,
@@ -357,8 +357,8 @@ template <class T>
 /// chordal start is within O(sigma^3) of the answer for rotations spread sigma radians and the
 /// convergence is quadratic: at most 3 updates in float and 4 in double reach full precision for
 /// clusters of normal spread 0.6 rad per axis, 5 and 7 at 1 rad (tests/test_average.cpp; within
-/// 1.6 eps of a long double Karcher mean). Unique only for rotations within a ball of radius
-/// pi/2 (Manton 2004); beyond it the iteration ends at a stationary point near the chordal mean,
+/// 2.5 eps of a long double Karcher mean, asserted, up to 2.2 measured). Unique only for
+/// rotations within a ball of radius pi/2 (Manton 2004); beyond it the iteration ends at a stationary point near the chordal mean,
 /// and a q_i exactly pi from the current m takes the direction `log` gives it. `last_step` is the
 /// length of the last step (radians): the convergence measure. Signs of the q_i do not matter;
 /// the logs ignore |q_i| (a non-unit q_i counts as its rotation with weight w_i), and a zero q_i

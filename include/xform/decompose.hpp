@@ -213,8 +213,12 @@ XFORM_HD inline bool last_row_is_affine(const mat4<T>& m, T tol) noexcept {
 /// when the last row is not (0, 0, 0, 1), the parts then describing the top three rows with the
 /// last row read as (0, 0, 0, 1) (use `decompose_projective` to keep it); `singular` for a zero
 /// scale; otherwise `ok`, and recompose(decompose(m)) == m to within a few eps of max |m_ij| (3
-/// measured). The rotation is within 2 eps of a long double factorization for shears up to 1
-/// (5 for shears up to 10); scale and shear within 4 eps times kappa = max_j |column j| / |scale j|.
+/// measured). The rotation is within 8 eps of a long double factorization (asserted; up to 2.5
+/// measured for shears up to 1 and for unsheared scales 1e-3 .. 1e3, 5 for shears up to 10);
+/// scale and shear within (4 + 2 h) eps times kappa = max_j |column j| / |scale j| for shears up
+/// to h (asserted): the earlier axes are tilted out of their span by 2 u kappa_j (the first
+/// Gram-Schmidt pass's rounding, u = eps / 2), which a column's component along them, |h| times
+/// its scale, turns into error (1.4 measured without shear, 4.64 at h = 10).
 template <class T>
 [[nodiscard]] XFORM_HD inline decomposition<T> decompose(const mat4<T>& m, reflection_policy policy = reflection_policy::negate_z,
                                                          type_identity_t<T> tol_eps = 16) noexcept {

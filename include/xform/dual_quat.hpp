@@ -332,8 +332,9 @@ template <class T>
 
 /// The point p transformed, R p + t, for a unit q: p + 2 (rv x (rv x p + rw p + dv) + rw dv -
 /// dw rv) with r = (rv, rw), dual = (dv, dw) (GLM's form: one rotation and the translation
-/// 2 vec(dual conj(real)) folded together). Within 2.9 eps of max(1, |p| + |t|) of the long
-/// double R p + t, and of `transform_point(rigid, p)` within 2.5 eps. Precondition: unit q (not
+/// 2 vec(dual conj(real)) folded together). Within 8.5 eps of max(1, |p| + |t|) of the long
+/// double R p + t (the formula's rounding count, 16.6 u; 3.8 measured without FMA, 2.9 with), and
+/// of `transform_point(rigid, p)` within 2.5 eps (measured). Precondition: unit q (not
 /// checked; a non-unit q is not a rigid map: normalize first). NaN gives NaN.
 template <class T>
 [[nodiscard]] XFORM_HD constexpr vec3<T> transform_point(const dual_quat<T>& q, const vec3<T>& p) noexcept {
@@ -397,8 +398,11 @@ template <class T>
 /// axis, but the rotation is nlerp's (`nlerp(a.real, b.real, t)`, fastest mid-way) and the axial
 /// translation is reparametrized with it (see the header comment; within 2 eps of that relation,
 /// and within 1.5 eps of ScLERP at t = 1/2, where the two coincide); cheap, and unit at every t
-/// (1.4 eps). normalize(a) exactly at t = 0, b' within 0.6 eps at t = 1. A zero blend gives the
-/// identity (as `normalize`); NaN gives NaN.
+/// (|1 - |real|| within 1.75 eps; 1.4 typical). Within 4.75 eps of max(1, |t_a| + |t_b|) of the
+/// long double normalize((1 - t) a + t b') for t in [0, 1] (first order: the sum's rounding,
+/// 3 u / |s| with |s| >= 1/sqrt(2), plus normalize's 5 u; 1.25 measured, dominated by the real
+/// part when the translations are small). normalize(a) exactly at t = 0, b' within 0.6 eps at
+/// t = 1. A zero blend gives the identity (as `normalize`); NaN gives NaN.
 template <class T>
 [[nodiscard]] XFORM_HD inline dual_quat<T> blend(const dual_quat<T>& a, const dual_quat<T>& b, type_identity_t<T> t) noexcept {
     const dual_quat<T> p = dot(a.real, b.real) < T(0) ? -b : b;
@@ -408,8 +412,12 @@ template <class T>
 /// Dual-quaternion linear blending of `count` transforms with `weights` (DLB, Kavan et al. 2007,
 /// the skinning blend): normalize(sum_i w_i s_i q_i), s_i = -1 where dot(q_0.real, q_i.real) < 0
 /// (each sign aligned to the first), else 1. Weights need not sum to 1 (normalization removes a
-/// common scale) and may be negative. Within 0.6 eps of the long double blend (of max(1, sum of
-/// |t_i|)), unit within 1.3 eps. A unit result for any inputs whose blend is non-zero;
+/// common scale) and may be negative. Against the long double blend, per max(1, sum of |t_i|),
+/// within (n u sum |w_i| / |s| + 5 u), u = eps / 2, s the weighted sum's real part (the sum's
+/// rounding plus normalize's): 5.25 eps for the skinning case (4 transforms, weights >= 0 summing
+/// to 1, rotations within 1 rad of a common one, |s| >= sqrt(cos 1) = 0.735); 1.07 measured with small
+/// translations, where the real part's error is not divided away. Unit within 1.5 eps (1.3
+/// typical). A unit result for any inputs whose blend is non-zero;
 /// count == 0 and a zero blend (weights summing to zero on equal transforms) give the identity;
 /// NaN in a weight or a transform gives NaN. Both pointers may be null when count == 0.
 template <class T>

@@ -7,7 +7,8 @@
 // with the robust 4D angle Omega = 2 atan2(|q0 - q1|, |q0 + q1|): accurate for every angle,
 // where acos(q0 . q1) loses half the digits near 0 and gives NaN for a rounded dot just below
 // -1 (GLM's `mix`). Measured against a long double slerp of the same inputs: within 3 eps,
-// |1 - |q|| within 2 eps, never NaN for finite unit input (tests/test_interpolate.cpp).
+// |1 - |q|| within 2 eps for t in [0, 1], never NaN for finite unit input
+// (tests/test_interpolate.cpp).
 //
 // q and -q are the same rotation. The shortest path flips q1 when q0 . q1 < 0, so the rotation
 // turns by at most pi; `slerp_long` does not flip and turns the other way round when q0 . q1 < 0.
@@ -45,7 +46,8 @@ XFORM_HD inline T quat_length(const quat<T>& q) noexcept {
 /// Omega = 2 atan2(|q0 - q1|, |q0 + q1|) in [0, pi/2] (Shoemake 1985; the angle as in
 /// ALGORITHMS.md). Returns q0 exactly at t = 0 and the (possibly negated) q1 exactly at t = 1;
 /// t outside [0, 1] extrapolates at the same angular speed. Within 3 eps of a long double slerp,
-/// |1 - |q|| within 2 eps, never NaN for finite unit input (q0 == +-q1 included).
+/// |1 - |q|| within 2 eps for t in [0, 1] (beyond, the rounding grows with the weights' |1 - t| +
+/// |t|: 2.07 measured at t = 1.1), never NaN for finite unit input (q0 == +-q1 included).
 /// Precondition: unit q0 and q1 (not checked). Two quaternions of the same non-unit norm give a
 /// result of that norm; other non-unit or zero input gives a finite, meaningless result (no NaN):
 /// normalize first. NaN in gives NaN out.

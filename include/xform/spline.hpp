@@ -97,7 +97,8 @@ template <class T>
 /// from either side; the second derivative jumps. If the keys are not equally spaced in time, the
 /// direction of the angular velocity is continuous but its magnitude jumps by the ratio of the
 /// durations (use the rotation spline below for C2 in time). t outside [0, 1] extrapolates the same
-/// formula (it soon leaves the keys' neighbourhood). Within 3 eps of a long double evaluation,
+/// formula (it soon leaves the keys' neighbourhood). Within 6 eps of a long double evaluation
+/// (the inner slerps' 3 eps passed through the outer one, plus its own 3; up to 3.5 measured),
 /// |1 - |q|| within 3 eps. Precondition: unit inputs (not checked); NaN in gives NaN out.
 template <class T>
 [[nodiscard]] XFORM_HD inline quat<T> squad(const quat<T>& q0, const quat<T>& s0, const quat<T>& s1, const quat<T>& q1,

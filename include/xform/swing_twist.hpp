@@ -27,7 +27,9 @@
 // non-unit q and the neighbourhood of the singular case, GCC and Clang with and without FMA; see
 // tests/test_swing_twist.cpp), in eps of T: |swing * twist - q| 2.2 of |q|; |swing.v . n| 1.3 of
 // |q|; |1 - |twist|| 1.7; twist, swing and the twist angle within 1.4, 2.6 and 2.0 eps / h of the
-// reference, where h = |p| / |q| (1 / h is the condition number of the split). Subnormal q: the
+// reference, where h = |p| / |q| (1 / h is the condition number of the split); the twist
+// angle's 2.0 is the default seed's, other seeds go slightly above it, and the tests and the
+// accuracy sweep assert 2.25. Subnormal q: the
 // precision of its components (no rescaling).
 #ifndef XFORM_SWING_TWIST_HPP
 #define XFORM_SWING_TWIST_HPP

@@ -216,7 +216,13 @@ std::vector<row> measure_interp() {
     for (const pair_regime& g : pair_regimes()) {
         if (g.lo > 3) continue;  // keys pi apart: the intermediate point is ill-defined
         worst& ie = add("squad_intermediate", "quat error", 2, g.name);
-        worst& qe = add("squad", "quat error", 3, g.name);
+        // squad = slerp(slerp(q0, q1, t), slerp(s0, s1, t), h = 2 t (1 - t)), each slerp within 3
+        // eps (its bound above): the two inner slerps' errors pass through the outer one with
+        // weights (1 - h) and h (to first order: the inner results are close, their arc short),
+        // at most 3 eps, plus the outer slerp's own 3 eps; h's rounding (2 u relative) moves the
+        // result by 2 u h |arc|, second order. Bound 6 (tests/test_spline.cpp and spline.hpp
+        // agree; measured up to 3.01, float, GCC -O1 -ffp-contract=off, and 3.46 at other seeds)
+        worst& qe = add("squad", "quat error", 6, g.name);
         worst& qn = add("squad", "|1 - |q||, t in [0, 1]", 3.5L, g.name);
         rng r(107);
         for (int i = 0; i < 600; ++i) {
@@ -334,9 +340,15 @@ std::vector<row> measure_interp() {
         worst* be = nullptr;
         worst* bn = nullptr;
         if (!g.extrapolate) {
-            // tests/test_dual_quat.cpp's bounds: 1 against the long double definition, 1.75 for the
-            // norm (the doc comment: unit within 1.4)
-            be = &add("dual quat blend (2 transforms)", "component error / max(1, |t_a| + |t_b|)", 1, g.name);
+            // tests/test_dual_quat.cpp's bounds (first order in u = eps / 2, dual_quat.hpp's blend):
+            // the sum s = (1 - t) a + t b': the rounding of 1 - t and the two products and the sum,
+            // |err s|_2 <= u (2 (1 - t) + t + |s|) <= 3 u, divided by |s| >= 1/sqrt(2) (dot(a, b')
+            // >= 0): 3 sqrt(2) u = 2.12 eps; normalize: |real|^2 (4 u), sqrt (u/2 of it, 2 u + u),
+            // the reciprocal (u) and the product (u): 5 u = 2.5 eps; the dual part, of size
+            // |t| / 2, takes the same relative error per max(1, |t_a| + |t_b|). Bound 4.75 (was 1,
+            // exceeded: 1.25 measured without FMA, translations 1e-3); 1.75 for the norm (the
+            // doc comment: unit within 1.4 measured)
+            be = &add("dual quat blend (2 transforms)", "component error / max(1, |t_a| + |t_b|)", 4.75L, g.name);
             bn = &add("dual quat blend (2 transforms)", "|1 - |real||", 1.75L, g.name);
         }
         rng r(113);
@@ -388,10 +400,15 @@ std::vector<row> measure_interp() {
     // The weighted blend of 4 transforms (the skinning blend), weights in [0, 1] summing to 1.
     {
         const char* reg = "4 transforms, random weights, rotations within 1 rad";
-        // tests/test_dual_quat.cpp asserts 0.75 (of 1 + sum |t_i|, with |t_i| up to 10, which hides
-        // the real part's error; the doc comment: 0.6 of max(1, sum |t_i|)) and 1.5 for the norm
-        // (doc: 1.3); see tests/test_interp_accuracy.cpp for the known violation
-        worst& be = add("dual quat blend (weighted)", "component error / max(1, sum |t_i|)", 0.75L, reg);
+        // Bound (first order in u = eps / 2; dual_quat.hpp's blend, tests/test_dual_quat.cpp): the
+        // n-term weighted sum s = sum w_i s_i q_i, a product and n - 1 sums per component:
+        // |err s|_2 <= n u sum |w_i| = 4 u (weights >= 0 summing to 1, unit q_i), divided by
+        // |s| >= sqrt(cos 1) = 0.735 (rotations within 1 rad of a base: pairwise dots >= cos 1):
+        // 2.72 eps; normalize: |real|^2 (4 u), sqrt (2 u + u), reciprocal (u), product (u): 5 u =
+        // 2.5 eps; the dual part (size |t| / 2) takes the same relative error per max(1, sum
+        // |t_i|). Bound 5.25 (was 0.75, exceeded with translations of 1e-3: 1.07 measured);
+        // 1.5 for the norm (doc: 1.3)
+        worst& be = add("dual quat blend (weighted)", "component error / max(1, sum |t_i|)", 5.25L, reg);
         worst& bn = add("dual quat blend (weighted)", "|1 - |real||", 1.5L, reg);
         rng r(127);
         for (int i = 0; i < 2000; ++i) {

@@ -525,11 +525,20 @@ std::vector<row> measure_transform() {
         };
         for (const reg g : {reg{"shear up to 1, scales 0.1 .. 10", 1, 1}, reg{"shear up to 10, scales 0.1 .. 10", 10, 1},
                             reg{"no shear, scales 1e-3 .. 1e3", 0, 3}}) {
-            // tests/test_decompose.cpp's bounds: rotation 8 (the doc comment: 2 eps for shears up to
-            // 1, 5 up to 10, measured), scale and shear 4 kappa
+            // tests/test_decompose.cpp's bounds: rotation 8 (the doc comment: 2.2 eps measured for
+            // shears up to 1, 5 up to 10), scale and shear (4 + 2 h) kappa for shears up to h. The
+            // 2 h term (first order in u = eps / 2): Gram-Schmidt's axis q_j is tilted out of the
+            // span of columns 0..j by the rounding of its first pass, the product q_i d_i and the
+            // subtraction, each <= u |column j| in 2-norm: 2 u kappa_j radians (the second pass
+            // removes only the part inside the span). Column k's component along q_j, U_jk =
+            // h_jk s_k, then leaks 2 u kappa_j |h_jk| s_k into its perpendicular part: the scale
+            // s_k moves by 2 u kappa (|h_xz| + |h_yz|) <= 4 u h kappa = 2 h eps kappa relative, and
+            // the shears U_jk / s_k with it. 24 for shears up to 10 (was 4, exceeded: 4.64 scale,
+            // 4.05 shear measured), 6 up to 1, 4 without shear
+            const ld sk = 4 + 2 * g.shear;
             worst& er = add("decompose(mat4)", "rotation error", 8, g.name);
-            worst& es = add("decompose(mat4)", "scale relative error / kappa", 4, g.name);
-            worst& eh = add("decompose(mat4)", "shear error / max(1, |h|) / kappa", 4, g.name);
+            worst& es = add("decompose(mat4)", "scale relative error / kappa", sk, g.name);
+            worst& eh = add("decompose(mat4)", "shear error / max(1, |h|) / kappa", sk, g.name);
             // "a few eps (3 measured)" (decompose.hpp); asserted 8 by tests/test_decompose.cpp
             worst& ec = add("recompose(decompose(m))", "max |m' - m| / max |m_ij|", 8, g.name);
             rng r(217);
@@ -634,12 +643,19 @@ std::vector<row> measure_transform() {
     // that returns a 4x4 (mat3x4_cast is transposed), so n/a there.
     {
         const char* name = "random rotation, |t| 1e-3 .. 1e3";
-        // tests/test_dual_quat.cpp's bounds (the doc comments' measured figures: 0.6, 0.6, 2.1, 2.9, 2.9)
+        // tests/test_dual_quat.cpp's bounds (the doc comments' measured figures: 0.6, 0.6, 2.1, 2.9).
+        // transform_point: 8.5, a rounding count (first order in u = eps / 2, 2-norms, s = |rv| <=
+        // 1, c = |w|, P = max(1, |p| + |t|)): x = rv x p + w p + dv: the cross (1 + sqrt 2) u s P,
+        // the product u c P, two sums 2 u P; rv x x: its own (1 + sqrt 2) u s P plus s |err x|;
+        // z = rv x x + w dv - dw rv: two sums 2 u s P; p + 2 z: u P; the rounded unit input
+        // (|1 - |r|^2| <= 2 u): 2 u P. Total u P (3 + 2 (4.41 s + 2.41 s^2 + s c)) <= 16.64 u P
+        // (at s = 1) = 8.32 eps (was 3.25, exceeded: 3.82 measured, double, Clang -O1
+        // -ffp-contract=off, |p| about 100)
         worst& ef = add("to_dual_quat(rigid)", "component error / max(1, |t|)", 0.75L, name);
         worst& er = add("to_rigid(dual_quat)", "rotation error", 0.75L, name);
         worst& et = add("to_rigid(dual_quat)", "translation error / max(1, |t|)", 2.5L, name);
         worst& em = add("to_mat4(dual_quat)", "max entry error / max(1, |t|)", 3.25L, name);
-        worst& ep = add("transform_point(dual_quat, p)", "error / max(1, |p| + |t|)", 3.25L, name);
+        worst& ep = add("transform_point(dual_quat, p)", "error / max(1, |p| + |t|)", 8.5L, name);
         rng r(223);
         for (int i = 0; i < 2000; ++i) {
             const xform::rigid<T> x{from_ld<T>(r.unit_quat()), from_ld<T>(r.unit_vector() * std::pow(10.0L, r.uniform(-3, 3)))};
