@@ -516,7 +516,7 @@ TEST(BatchExp, EdgeRotationVectors) {
         {0, 0, 0},        {-0.0f, 0, -0.0f},     {1e-41f, 0, 0},     {1e-41f, -1e-41f, 1e-45f}, {1e-20f, 2e-20f, -1e-20f},
         {pi, 0, 0},       {0, -pi, 0},           {0, 0, 2 * pi},     {1e-30f, 1e-30f, 1e-30f},  {3e19f, 0, 0},
         {1e4f, 1e4f, 0},  {8192.0f, 0, 8192.0f}, {1e30f, 2e30f, 0},  {3e38f, 3e38f, 3e38f},     {nan, 0, 0},
-        {0, inf, 0},      {1, 2, -inf},          {0.5f, 0.25f, 0.125f},
+        {0, inf, 0},      {1, 2, -inf},          {0.5f, 0.25f, 0.125f},  {1e19f, -1e19f, 1e19f},  {2e38f, 0, -1e38f},
     };
     // copies with every rare element alone in a block of ordinary ones
     worst wq, wm;

@@ -328,8 +328,10 @@ XFORM_VECTORIZE inline void euler_gather(const euler_angles<float>* in, float* b
 }
 
 // theta = |r| and (sin(theta/2)/theta, cos(theta/2)) for a block of rotation vectors, as
-// exp_coefficients(length(r)) (rotation.hpp) but with sincos_inplace: k[t], c[t].
-XFORM_VECTORIZE inline void rotvec_coefficients(const vec3<float>* in, float* k, float* c, std::size_t n) noexcept {
+// exp_coefficients(length(r)) (rotation.hpp) but with sincos_inplace: k[t], c[t]. True when some
+// r has a squared norm that under- or overflows (tiny, huge, infinite or NaN): the caller then
+// recomputes those elements with the scalar function (which treats |r| > 2^63 differently).
+XFORM_VECTORIZE inline bool rotvec_coefficients(const vec3<float>* in, float* k, float* c, std::size_t n) noexcept {
     float theta[batch_trig_block], s[batch_trig_block];
     std::uint32_t rare = 0;
     for (std::size_t t = 0; t < n; ++t) {
@@ -345,6 +347,7 @@ XFORM_VECTORIZE inline void rotvec_coefficients(const vec3<float>* in, float* k,
     for (std::size_t t = 0; t < n; ++t) k[t] = s[t] == 0.0f ? 0.5f : 0.0f;  // h == 0: the limit 1/2
     sincos_inplace(s, c, n);
     for (std::size_t t = 0; t < n; ++t) k[t] = k[t] != 0.0f ? k[t] : s[t] / theta[t];
+    return rare != 0;
 }
 // One block of mat3s_from_rotation_vectors: q = (k r, c), its matrix divided by |q|^2 in
 // mat3_from_quat_scaled's order (rotation.hpp), the quaternions first into local streams so
@@ -439,8 +442,9 @@ XFORM_HD inline void euler_to_quats(euler_order order, const euler_angles<T>* in
 /// denormal r giving (r/2, 1). float: the half angles' sines and cosines by the vectorized kernel
 /// (see euler_to_mat3s). Accuracy (tests/test_batch_trig.cpp): components within 2 eps (measured
 /// 1.1) of the long double exponential for |r| <= pi, within 2 eps (measured 1) of the scalar
-/// function for any r (theta beyond 8192 rad through std::sin); NaN or infinite r gives NaN in
-/// every component, as the scalar function. double, and CUDA device code: the scalar function
+/// function for any r (theta beyond 8192 rad through std::sin); an r whose squared norm under- or
+/// overflows (|r| below about 1e-19 or above about 1e19, infinity, NaN) is computed by the scalar
+/// function itself, so NaN or infinite r gives NaN in every component, as there. double, and CUDA device code: the scalar function
 /// in a loop. out must not overlap in; n == 0 does nothing.
 template <class T>
 XFORM_VECTORIZE XFORM_HD inline void quats_from_rotation_vectors(const vec3<T>* in, quat<T>* out, std::size_t n) noexcept {
@@ -450,8 +454,11 @@ XFORM_VECTORIZE XFORM_HD inline void quats_from_rotation_vectors(const vec3<T>* 
         for (std::size_t i = 0; i < n; i += B) {
             const std::size_t m = n - i < B ? n - i : B;
             float k[B], c[B];
-            detail::rotvec_coefficients(in + i, k, c, m);
+            const bool rare = detail::rotvec_coefficients(in + i, k, c, m);
             for (std::size_t t = 0; t < m; ++t) out[i + t] = quat<float>(in[i + t] * k[t], c[t]);
+            if (rare)
+                for (std::size_t t = 0; t < m; ++t)
+                    if (!detail::sq_norm_safe(dot(in[i + t], in[i + t]))) out[i + t] = quat_from_rotation_vector(in[i + t]);
         }
         return;
     }
@@ -463,7 +470,8 @@ XFORM_VECTORIZE XFORM_HD inline void quats_from_rotation_vectors(const vec3<T>* 
 /// quaternion of quats_from_rotation_vectors, its matrix divided by its squared norm. Accuracy
 /// (tests/test_batch_trig.cpp): entries within 3 eps (measured 1.9) of the long double rotation
 /// for |r| <= pi and within 3 eps (measured 2) of the scalar function; same edges (r == 0 gives
-/// the identity, NaN gives NaN). double, and CUDA device code: the scalar function in a loop. out
+/// the identity, NaN gives NaN; tiny, huge and non-finite r by the scalar function itself, as in
+/// quats_from_rotation_vectors). double, and CUDA device code: the scalar function in a loop. out
 /// must not overlap in; n == 0 does nothing.
 template <class T>
 XFORM_VECTORIZE XFORM_HD inline void mat3s_from_rotation_vectors(const vec3<T>* in, mat3<T>* out, std::size_t n) noexcept {
@@ -473,8 +481,11 @@ XFORM_VECTORIZE XFORM_HD inline void mat3s_from_rotation_vectors(const vec3<T>* 
         for (std::size_t i = 0; i < n; i += B) {
             const std::size_t m = n - i < B ? n - i : B;
             float k[B], c[B];
-            detail::rotvec_coefficients(in + i, k, c, m);
+            const bool rare = detail::rotvec_coefficients(in + i, k, c, m);
             detail::exp_mat3_block(in + i, k, c, out + i, m);
+            if (rare)
+                for (std::size_t t = 0; t < m; ++t)
+                    if (!detail::sq_norm_safe(dot(in[i + t], in[i + t]))) out[i + t] = mat3_from_rotation_vector(in[i + t]);
         }
         return;
     }
