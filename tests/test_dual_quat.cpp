@@ -442,9 +442,9 @@ TYPED_TEST(DualQuat, TransformPointMatchesRigid) {
                            xt::eps<T>(),
                        [&] { return str(i); });
     }
-    // 8.5: the rounding count of the formula (tests/support/transform_accuracy.hpp), 16.64 u;
+    // 9.5: the rounding count of the formula (tests/support/transform_accuracy.hpp), 18.64 u;
     // GCC 2.22 / 2.24, Clang 2.84 / 2.26 here, 3.82 (double, Clang -O1 -ffp-contract=off, |p| 100)
-    check<T>("transform_point vs long double R p + t, / max(1, |p| + |t|)", w_p, 8.5);
+    check<T>("transform_point vs long double R p + t, / max(1, |p| + |t|)", w_p, 9.5);
     check<T>("transform_point vs rigid's transform_point", w_rig, 2.75);  // GCC 2.35 / 2.22, Clang 2.47 / 2.35
     check<T>("transform_vector vs long double R v", w_v, 3.75);  // GCC 2.99 / 2.72, Clang 3.30 / 2.81
     check<T>("q (1 + eps p) combined_conjugate(q) vs R p + t", w_sandwich, 2);  // GCC 1.38 / 1.55, Clang 1.75 / 1.61

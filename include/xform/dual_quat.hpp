@@ -332,8 +332,8 @@ template <class T>
 
 /// The point p transformed, R p + t, for a unit q: p + 2 (rv x (rv x p + rw p + dv) + rw dv -
 /// dw rv) with r = (rv, rw), dual = (dv, dw) (GLM's form: one rotation and the translation
-/// 2 vec(dual conj(real)) folded together). Within 8.5 eps of max(1, |p| + |t|) of the long
-/// double R p + t (the formula's rounding count, 16.6 u; 3.8 measured without FMA, 2.9 with), and
+/// 2 vec(dual conj(real)) folded together). Within 9.5 eps of max(1, |p| + |t|) of the long
+/// double R p + t (the formula's rounding count, 18.6 u; 3.8 measured without FMA, 2.9 with), and
 /// of `transform_point(rigid, p)` within 2.5 eps (measured). Precondition: unit q (not
 /// checked; a non-unit q is not a rigid map: normalize first). NaN gives NaN.
 template <class T>

@@ -644,18 +644,19 @@ std::vector<row> measure_transform() {
     {
         const char* name = "random rotation, |t| 1e-3 .. 1e3";
         // tests/test_dual_quat.cpp's bounds (the doc comments' measured figures: 0.6, 0.6, 2.1, 2.9).
-        // transform_point: 8.5, a rounding count (first order in u = eps / 2, 2-norms, s = |rv| <=
+        // transform_point: 9.5, a rounding count (first order in u = eps / 2, 2-norms, s = |rv| <=
         // 1, c = |w|, P = max(1, |p| + |t|)): x = rv x p + w p + dv: the cross (1 + sqrt 2) u s P,
         // the product u c P, two sums 2 u P; rv x x: its own (1 + sqrt 2) u s P plus s |err x|;
         // z = rv x x + w dv - dw rv: two sums 2 u s P; p + 2 z: u P; the rounded unit input
-        // (|1 - |r|^2| <= 2 u): 2 u P. Total u P (3 + 2 (4.41 s + 2.41 s^2 + s c)) <= 16.64 u P
-        // (at s = 1) = 8.32 eps (was 3.25, exceeded: 3.82 measured, double, Clang -O1
-        // -ffp-contract=off, |p| about 100)
+        // (|r|^2 = 1 + d, |d| <= 2 u) turns p by 2 d s |p| <= 4 u s P (the |t| terms are
+        // smaller). Total u P (1 + 4 s + 2 (4.41 s + 2.41 s^2 + s c)) <= 18.64 u P (at s = 1) =
+        // 9.32 eps (was 3.25, exceeded: 3.82 measured, double, Clang -O1 -ffp-contract=off, |p|
+        // about 100)
         worst& ef = add("to_dual_quat(rigid)", "component error / max(1, |t|)", 0.75L, name);
         worst& er = add("to_rigid(dual_quat)", "rotation error", 0.75L, name);
         worst& et = add("to_rigid(dual_quat)", "translation error / max(1, |t|)", 2.5L, name);
         worst& em = add("to_mat4(dual_quat)", "max entry error / max(1, |t|)", 3.25L, name);
-        worst& ep = add("transform_point(dual_quat, p)", "error / max(1, |p| + |t|)", 8.5L, name);
+        worst& ep = add("transform_point(dual_quat, p)", "error / max(1, |p| + |t|)", 9.5L, name);
         rng r(223);
         for (int i = 0; i < 2000; ++i) {
             const xform::rigid<T> x{from_ld<T>(r.unit_quat()), from_ld<T>(r.unit_vector() * std::pow(10.0L, r.uniform(-3, 3)))};
