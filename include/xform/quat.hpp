@@ -168,8 +168,9 @@ template <class T>
 namespace detail {
 // |v| and w of q, or of q scaled by a power of two (exact, so the ratio, and the angle, is that of
 // q) where |v| overflows (components near the largest T) or is subnormal (its bits rounded
-// away): then the largest |x|, |y|, |z| is brought into [1/2, 1). Zero, NaN and infinite
-// vector parts are left as they are.
+// away): then the largest of |x|, |y|, |z|, |w| is brought into [1/2, 1). (Not the largest of
+// v alone: a subnormal v beside w = 1 is a subnormal angle, whose spacing is all the precision
+// there is, and scaling w up would overflow it.) Zero, NaN and infinite parts are left as they are.
 template <class T>
 struct vec_norm_w {
     vec3<T> v;
@@ -178,12 +179,12 @@ struct vec_norm_w {
 };
 template <class T>
 XFORM_HD XFORM_COLD vec_norm_w<T> vec_norm_w_rescaled(const vec3<T>& v, T n, T w) noexcept {
-    const T m = max_abs(v);
+    const T m = detail::max_nan(max_abs(v), std::fabs(w));
     if (!(m > T(0)) || m > detail::limits<T>::max()) return {v, n, w};
     int e = 0;
     static_cast<void>(std::frexp(m, &e));
     const vec3<T> s(std::ldexp(v.x, -e), std::ldexp(v.y, -e), std::ldexp(v.z, -e));
-    return {s, length(s), std::ldexp(w, -e)};  // w may round to 0 or inf: the angle's limit
+    return {s, length(s), std::ldexp(w, -e)};
 }
 template <class T>
 XFORM_HD inline vec_norm_w<T> vec_norm_w_of(const vec3<T>& v, T w) noexcept {
