@@ -77,6 +77,13 @@ if(_xform_bench_has_interpolate AND EXISTS ${PROJECT_SOURCE_DIR}/include/xform/s
     set(_xform_bench_has_spline 1)
 endif()
 
+# The double-precision benchmarks widen the harness's float inputs on purpose (braced float ->
+# double initializers, which Clang's -Wdouble-promotion flags and GCC's does not): off for the
+# benchmark sources under Clang (a source property, so it comes after xform_warnings' flags).
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    set_property(SOURCE ${_xform_bench_sources} APPEND PROPERTY COMPILE_OPTIONS -Wno-double-promotion)
+endif()
+
 # GLM_ENABLE_EXPERIMENTAL (for gtx/euler_angles.hpp: eulerAngleX/Y/Z/XYZ, extractEulerAngleXYZ)
 # in every binary and translation unit alike; it enables headers and changes no type.
 function(xform_add_benchmark name impl)
