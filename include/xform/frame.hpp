@@ -423,9 +423,9 @@ template <class T>
 /// rank-1 m) the result is `nearest_rotation_svd(m)`: the nearest proper rotation to a
 /// reflection needs the SVD's sign fix (its polar factor is itself a reflection), which flips the
 /// direction of least stretch. Scale-free: nearest_rotation(c m) == nearest_rotation(m) for c > 0
-/// (bit for bit when c is a power of two). Measured: orthogonality within 1.5 eps; within 1 eps *
-/// kappa of the long double nearest rotation, kappa = 2 sigma_1 / (sigma_2 +- sigma_3) its
-/// condition number (- for det m < 0). The zero matrix gives the identity; NaN or infinity in any
+/// (bit for bit when c is a power of two). Orthogonality within 3 eps (measured 1.5); within 3 eps
+/// * kappa (measured 1.0) of the long double nearest rotation, kappa = 2 sigma_1 / (sigma_2 +-
+/// sigma_3) its condition number (- for det m < 0) (tests/test_transform_accuracy.cpp). The zero matrix gives the identity; NaN or infinity in any
 /// entry gives NaN.
 template <class T>
 [[nodiscard]] XFORM_HD inline mat3<T> nearest_rotation(const mat3<T>& m) noexcept {
