@@ -860,7 +860,12 @@ TYPED_TEST(DualQuat, BlendOfTwoIsReparametrizedSclerp) {
     }
     check<T>("blend(a, b, t) rotation vs reparametrized long double ScLERP", w_rot, 2.25);  // GCC 1.81 / 2.00, Clang 1.94 / 2.01
     check<T>("blend(a, b, t) translation vs reparametrized ScLERP, / scale", w_t, 1.5);  // GCC 0.83 / 1.05, Clang 0.81 / 1.14
-    check<T>("blend(a, b, t).real vs nlerp(a.real, b.real, t)", w_nlerp, 0.5);  // GCC 0.00 / 0.00, Clang 0.00 / 0.00
+    // The same weighted sum and normalization at two sites: equal up to rounding where nothing
+    // fuses (0.5); where the compiler may contract, each site may fuse the products of the sum
+    // and of the squared norm differently: <= sqrt(2) u per component after dividing by
+    // |s| >= 1/sqrt 2, plus u for |s| and u for the final products, 1.7 eps (2 asserted; aarch64
+    // GCC, which contracts by default, measures 1.5; x86-64-v3 GCC and Clang 0.00).
+    check<T>("blend(a, b, t).real vs nlerp(a.real, b.real, t)", w_nlerp, may_fuse ? 2 : 0.5);
     // 4.75: the sum's rounding (3 u / |s|, |s| >= 1/sqrt(2)) plus normalize's 5 u
     // (tests/support/interp_accuracy.hpp); GCC 0.50 / 0.68, Clang 0.58 / 0.68 here, 1.25 with
     // translations of 1e-3 (no FMA)
