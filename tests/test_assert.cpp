@@ -9,6 +9,7 @@
 #include <xform/xform.hpp>
 
 #include <csetjmp>
+#include <cstdlib>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -134,7 +135,10 @@ TEST_F(AssertHook, SetAssertHandlerReturnsThePreviousAndNullRestoresTheDefault) 
 }
 
 TEST_F(AssertHook, DefaultHandlerPrintsAndAborts) {
-    GTEST_FLAG_SET(death_test_style, "threadsafe");
+    // threadsafe (re-exec the binary) unless the environment asks for another style: under
+    // qemu-user without binfmt_misc the binary cannot exec itself (scripts/test-aarch64.sh sets
+    // GTEST_DEATH_TEST_STYLE=fast).
+    if (std::getenv("GTEST_DEATH_TEST_STYLE") == nullptr) GTEST_FLAG_SET(death_test_style, "threadsafe");
     EXPECT_DEATH(
         {
             xf::set_assert_handler(nullptr);

@@ -1245,7 +1245,10 @@ TYPED_TEST(Spline, NotConvergedFallsBackToTheLinearSystem) {
     // measured in 4 builds (float, double): 0.85, 0.53; 0.12, 0.07; 11.4, 6.2
     EXPECT_LE(rate.err, 2) << rate.where;
     EXPECT_LE(key.err, 0.5) << key.where;
-    EXPECT_LE(c1.err, 15) << c1.where;
+    // Each side of the join is an evaluation within SplineEvaluate's 10 eps of the same long double
+    // rate: the jump is within 20 (measured 11.4 float / 6.2 double on x86-64, 19.6 double with
+    // aarch64 GCC, which contracts multiply-adds everywhere).
+    EXPECT_LE(c1.err, 20) << c1.where;
     EXPECT_GT(jump, 1e-5L);  // the quadratic term left out: the acceleration jumps (measured 2.6e-4 of A, 2000 float eps)
 }
 
