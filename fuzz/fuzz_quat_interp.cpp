@@ -136,18 +136,7 @@ void interpolation(fz::reader& in) {
 
     const xform::quat<T> sl = xform::slerp_long(q0, q1, t);
     FZ_CHECK(fz::finite_q(sl));
-    bool check_long = true;
-#if !XFORM_FUZZ_CHECK_SLERP_LONG_ANTIPODE
-    // Known library bug, reported (fuzz/findings/README.md, quat_interp-slerp-long-near-antipode):
-    // for rounded unit q1 == -q0 up to the rounding of their norms (q0 + q1 tiny and parallel to
-    // q1 - q0), slerp_long's m vanishes when made orthogonal to d: |q| = 0.34 at t = 0.17 (float),
-    // the zero quaternion at t = 0.25 (double). Build with -DXFORM_FUZZ_CHECK_SLERP_LONG_ANTIPODE=1.
-    {
-        const xform::quat<T> h = q0 + q1;
-        check_long = fz::norm_ld(h) > 1024 * fz::eps<T>();
-    }
-#endif
-    if (check_long) FZ_CHECK(fz::unit_error(sl) <= 2 + 3);
+    FZ_CHECK(fz::unit_error(sl) <= 2 + 3);
     if (t == T(0)) {
         const ld d = std::fmax(std::fmax(std::fabs(fz::L(sl.x) - fz::L(q0.x)), std::fabs(fz::L(sl.y) - fz::L(q0.y))),
                                std::fmax(std::fabs(fz::L(sl.z) - fz::L(q0.z)), std::fabs(fz::L(sl.w) - fz::L(q0.w))));

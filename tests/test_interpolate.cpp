@@ -452,4 +452,28 @@ TEST(InterpolateApi, AcceptsDoubleLiteralsForFloatParametersThroughTypeIdentity)
     static_assert(std::is_same_v<decltype(xform::slerp_long(a, b, 0.5)), xform::quatf>);
 }
 
+// slerp_long between unit quaternions that are antipodal as 4-vectors up to the rounding of their
+// norms (fuzz finding quat_interp-slerp-long-near-antipode): q0 + q1 is parallel to q1 - q0, the
+// plane of the arc is not determined, and the result must stay unit (it was 0.34 in float and
+// the zero quaternion in double) and reach q0 and q1 at the ends.
+TYPED_TEST(Interpolate, SlerpLongBetweenRoundedAntipodesStaysUnit) {
+    using T = TypeParam;
+    const T h = std::sqrt(T(0.5));
+    for (int k = -4; k <= 4; ++k) {
+        const T a = std::nextafter(h, k < 0 ? T(0) : T(1)), b = k == 0 ? h : std::nextafter(std::nextafter(h, T(1)), T(1));
+        const xform::quat<T> q0 = xform::quat<T>::from_xyzw(0, 0, -a, -a);
+        const xform::quat<T> q1 = xform::quat<T>::from_xyzw(0, 0, b, b);
+        for (const T t : {T(0), T(0.1719), T(0.25), T(0.5), T(0.75), T(1)}) {
+            const xform::quat<T> q = xform::slerp_long(q0, q1, t);
+            EXPECT_LE(xt::unit_norm_error(q) / xt::eps<T>(), 2) << q0 << " " << q1 << " t " << t;
+        }
+        const xform::quat<T> e0 = xform::slerp_long(q0, q1, T(0)), e1 = xform::slerp_long(q0, q1, T(1));
+        EXPECT_LE(xt::quat_rotation_distance(xt::normalize(xt::to_ld(q0)), e0) / xt::eps<T>(), 4);
+        EXPECT_LE(xt::quat_rotation_distance(xt::normalize(xt::to_ld(q1)), e1) / xt::eps<T>(), 4);
+        // the midpoint of a half-turn arc is perpendicular to both ends (as 4-vectors)
+        const xform::quat<T> mid = xform::slerp_long(q0, q1, T(0.5));
+        EXPECT_LE(std::fabs(dot(mid, q0)), 4 * std::numeric_limits<T>::epsilon());
+    }
+}
+
 } // namespace

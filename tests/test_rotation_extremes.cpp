@@ -128,3 +128,30 @@ TYPED_TEST(RotationExtremes, ExpOfHugeRotationVectorsStaysUnit) {
 }
 
 } // namespace
+
+namespace {
+
+// The inverse at the ends of the range (fuzz finding: the rescaled path took the reciprocal of a
+// tiny largest component, which overflowed, and formed dot(s, s) * m for a huge one).
+TYPED_TEST(RotationExtremes, InverseWhereTheSquaredNormUnderOrOverflows) {
+    using T = TypeParam;
+    const T M = std::numeric_limits<T>::max();
+    const T tiny = std::ldexp(T(1.5), std::numeric_limits<T>::min_exponent - 2);  // 1/tiny overflows
+    for (const auto& q : {xform::quat<T>::from_xyzw(tiny, tiny, tiny, tiny), xform::quat<T>::from_xyzw(tiny, -tiny, 0, tiny * T(0.5)),
+                          xform::quat<T>::from_xyzw(M, M, 0, 0), xform::quat<T>::from_xyzw(M, 0, -M * T(0.25), M * T(0.5)),
+                          xform::quat<T>::from_xyzw(T(1e-30), 0, 0, std::numeric_limits<T>::denorm_min())}) {
+        const xform::quat<T> inv = xform::inverse(q);
+        const xt::lquat l = xt::to_ld(q);
+        const ld n2 = xt::norm(l) * xt::norm(l);
+        const ld want[4] = {-l.x / n2, -l.y / n2, -l.z / n2, l.w / n2};
+        const ld got[4] = {ld(inv.x), ld(inv.y), ld(inv.z), ld(inv.w)};
+        const ld scale = 1 / xt::norm(l);  // |1/q|
+        for (int k = 0; k < 4; ++k) {
+            // relative to |1/q|, and to the subnormal spacing where 1/q is that small
+            const ld tol = 3 * xt::eps<T>() * scale + ld(std::numeric_limits<T>::denorm_min());
+            EXPECT_LE(std::fabs(got[k] - want[k]), tol) << q << " component " << k;
+        }
+    }
+}
+
+} // namespace

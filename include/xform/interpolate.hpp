@@ -68,7 +68,9 @@ template <class T>
 /// the half sum q0 + q1 made orthogonal to d (twice) and normalized: unit by construction (so,
 /// unlike `slerp`, two inputs of one non-unit norm give a unit result on this branch). Where q1
 /// is exactly -q0 the great circle is not unique: the one through m = (-d.y, d.x, -d.w, d.z),
-/// perpendicular to d, is taken. Returns q0 and q1 at t = 0 and 1 to within 2 eps; within 3 eps
+/// perpendicular to d, is taken; so it is where q0 and q1 are antipodal up to rounding (the
+/// orthogonalized half sum below 16 eps of |q0 + q1|: a plane that rounding, not the input,
+/// would choose). Returns q0 and q1 at t = 0 and 1 to within 2 eps; within 3 eps
 /// of a long double evaluation and |1 - |q|| within 2 eps up to the antipode.
 /// Precondition: unit q0 and q1 (not checked); NaN in gives NaN out.
 template <class T>
@@ -82,7 +84,11 @@ template <class T>
     m = m - d * dot(m, d);
     m = m - d * dot(m, d);
     const T mn = detail::quat_length(m);
-    m = mn > T(0) ? m / mn : quat<T>::from_xyzw(-d.y, d.x, -d.w, d.z);
+    // m left at the rounding level of the half sum (q0, q1 antipodal as 4-vectors up to their norms'
+    // rounding: q0 + q1 parallel to d) is noise, not a direction: the great circle is not unique
+    // there, as at q1 == -q0 exactly.
+    const bool plane_known = mn > T(16) * detail::limits<T>::epsilon() * b;
+    m = plane_known ? m / mn : quat<T>::from_xyzw(-d.y, d.x, -d.w, d.z);
     const T phi = (t - T(0.5)) * omega;
     return m * std::cos(phi) + d * std::sin(phi);
 }

@@ -115,8 +115,17 @@ template <class T>
 XFORM_HD XFORM_COLD quat<T> inverse_rescaled(const quat<T>& q) noexcept {
     const T m = max_abs(q.xyzw());
     if (m == T(0)) return quat<T>::zero();
-    const quat<T> s = q / m;  // 1/q = (1/m) * 1/(q/m)
-    return conjugate(s) / (dot(s, s) * m);
+    if (!(m <= detail::limits<T>::max())) {  // NaN or inf: NaN
+        const quat<T> s = q / m;
+        return conjugate(s) / (dot(s, s) * m);
+    }
+    // 1/q = 2^-e * 1/(q 2^-e), the scalings exact (ldexp: no reciprocal of a tiny m to overflow,
+    // no product of a huge one to overflow where the inverse itself is subnormal).
+    int e = 0;
+    static_cast<void>(std::frexp(m, &e));
+    const quat<T> s = quat<T>::from_xyzw(std::ldexp(q.x, -e), std::ldexp(q.y, -e), std::ldexp(q.z, -e), std::ldexp(q.w, -e));
+    const quat<T> r = conjugate(s) / dot(s, s);
+    return quat<T>::from_xyzw(std::ldexp(r.x, -e), std::ldexp(r.y, -e), std::ldexp(r.z, -e), std::ldexp(r.w, -e));
 }
 } // namespace detail
 
@@ -129,8 +138,10 @@ template <class T>
     return detail::normalize_rescaled(q);
 }
 
-/// Multiplicative inverse conj(q) / |q|^2; equals the conjugate for unit q. The zero
-/// quaternion (no inverse) gives the zero quaternion; NaN in gives NaN.
+/// Multiplicative inverse conj(q) / |q|^2; equals the conjugate for unit q. Accurate wherever
+/// the inverse is representable: a q whose |q|^2 would under- or overflow is scaled by a power
+/// of two first (subnormal inverses of huge q included). The zero quaternion (no inverse) gives
+/// the zero quaternion; NaN in gives NaN; an infinite component gives NaN.
 template <class T>
 [[nodiscard]] XFORM_HD inline quat<T> inverse(const quat<T>& q) noexcept {
     const T d = dot(q, q);
