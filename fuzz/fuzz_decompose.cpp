@@ -114,18 +114,7 @@ void run(fz::reader& in) {
     for (int c = 0; c < 4; ++c)
         FZ_LOG("m col %d: %.17g %.17g %.17g %.17g\n", c, double(m[c][0]), double(m[c][1]), double(m[c][2]),
                double(m[c][3]));
-    bool check_unit = true;
-#if !XFORM_FUZZ_CHECK_DECOMPOSE_DENORMAL
-    // Known library bug, reported (fuzz/findings/README.md, decompose-denormal-column-rotation-not-unit):
-    // a column of the linear part with a subnormal length gives a non-unit rotation: (0, -5 * 2^-1074, 0)
-    // |q| = 1.0026 (status singular); ((0, 4, 4), (0, 0.5, 0), (0, 0, 2^-1074)) status ok, |q| - 1 =
-    // 1e-1 and recompose off by 5e15 eps of max |m|. Build with -DXFORM_FUZZ_CHECK_DECOMPOSE_DENORMAL=1.
-    for (int c = 0; c < 3; ++c) {
-        const ld len = std::sqrt(L(m[c][0]) * L(m[c][0]) + L(m[c][1]) * L(m[c][1]) + L(m[c][2]) * L(m[c][2]));
-        if (len != 0 && len < L(std::numeric_limits<T>::min()) / fz::eps<T>()) check_unit = false;
-    }
-#endif
-    if (check_unit && fz::finite_q(d.rotation)) {
+    if (fz::finite_q(d.rotation)) {
         FZ_CHECK(fz::unit_error(d.rotation) <= 4);
         FZ_CHECK(d.rotation.w >= T(0));
     }
@@ -157,7 +146,7 @@ void run(fz::reader& in) {
         if (zero_scales == 0 && d.ok() && !reflected)
             FZ_CHECK(d.scale.x > T(0) && d.scale.y > T(0) && d.scale.z > T(0));
     }
-    if (d.ok() && in_range && check_unit) {  // check_unit: no subnormal column (the known bug above)
+    if (d.ok() && in_range) {
         const xform::mat4<T> back = xform::recompose(d);
         FZ_LOG("recompose error %Lg eps of max |m|\n", max_diff_m(back, m) / (mag * fz::eps<T>()));
         FZ_CHECK(max_diff_m(back, m) / (mag * fz::eps<T>()) <= 8);

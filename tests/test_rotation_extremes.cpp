@@ -155,3 +155,48 @@ TYPED_TEST(RotationExtremes, InverseWhereTheSquaredNormUnderOrOverflows) {
 }
 
 } // namespace
+
+namespace {
+
+// decompose of a linear part with a column of subnormal length (fuzz finding
+// decompose-denormal-column-rotation-not-unit): the rotation stays unit, a rank-deficient linear
+// part is `singular`, and an `ok` result recomposes to m. Double: the columns of the finding.
+TEST(RotationExtremes, DecomposeWithSubnormalColumns) {
+    const double dm = std::numeric_limits<double>::denorm_min();
+    {
+        xform::mat4d m = xform::mat4d::identity();
+        m[0] = xform::vec4d(0, 6.2831853071795862, -3.2757457846952009, 0);
+        m[1] = xform::vec4d(0, -5 * dm, 0, 0);
+        m[2] = xform::vec4d(0, 0, 0, 0);
+        const xform::decomposition<double> d = xform::decompose(m);
+        EXPECT_EQ(d.status, xform::decompose_status::singular);
+        EXPECT_LE(xt::unit_norm_error(d.rotation) / xt::eps<double>(), 4) << d.rotation;
+    }
+    {
+        xform::mat4d m = xform::mat4d::identity();  // all columns in the y-z plane: rank 2
+        m[0] = xform::vec4d(0, 4, 4, 0);
+        m[1] = xform::vec4d(0, 0.5, 0, 0);
+        m[2] = xform::vec4d(0, 0, dm, 0);
+        const xform::decomposition<double> d = xform::decompose(m);
+        EXPECT_EQ(d.status, xform::decompose_status::singular);
+        EXPECT_LE(xt::unit_norm_error(d.rotation) / xt::eps<double>(), 4) << d.rotation;
+    }
+    {
+        // A proper scale of 2^-1060 on z, in general position: ok, unit, and recomposes.
+        const xform::quatd q = xform::normalize(xform::quatd::from_xyzw(0.3, -0.2, 0.5, 0.7));
+        const xform::mat3d r = xform::to_mat3(q);
+        xform::mat4d m = xform::mat4d::identity();
+        m[0] = xform::vec4d(r[0] * 2.0, 0);
+        m[1] = xform::vec4d(r[1] * 0.5, 0);
+        m[2] = xform::vec4d(r[2] * std::ldexp(1.0, -1060), 0);
+        const xform::decomposition<double> d = xform::decompose(m);
+        EXPECT_EQ(d.status, xform::decompose_status::ok);
+        EXPECT_LE(xt::unit_norm_error(d.rotation) / xt::eps<double>(), 4) << d.rotation;
+        EXPECT_NEAR(d.scale.z / std::ldexp(1.0, -1060), 1.0, 1e-3);  // subnormal: 12 bits left
+        const xform::mat4d back = xform::recompose(d);
+        for (int c = 0; c < 2; ++c)
+            for (int k = 0; k < 3; ++k) EXPECT_NEAR(back[c][k], m[c][k], 8 * xt::eps<double>() * 2) << c << k;
+    }
+}
+
+} // namespace

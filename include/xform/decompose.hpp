@@ -107,7 +107,14 @@ template <class T>
 XFORM_HD inline gram_schmidt_qr<T> qr_decompose(const mat3<T>& l, T tol) noexcept {
     gram_schmidt_qr<T> f;
     for (int c = 0; c < 3; ++c) {
-        vec3<T> v = l[c];
+        // Column c scaled by a power of two (exact) so that its largest entry is in [1/2, 1): the
+        // projections of a column of subnormal length would round away its bits, and Q would not
+        // be orthonormal. U's column c is scaled back at the end (bitwise the unscaled result
+        // wherever nothing under- or overflows).
+        const T m = max_abs(l[c]);
+        int e = 0;
+        if (m > T(0) && m <= detail::limits<T>::max()) static_cast<void>(std::frexp(m, &e));
+        vec3<T> v(std::ldexp(l[c].x, -e), std::ldexp(l[c].y, -e), std::ldexp(l[c].z, -e));
         const T n = length(v);
         for (int pass = 0; pass < 2; ++pass)
             for (int r = 0; r < c; ++r) {
@@ -116,10 +123,12 @@ XFORM_HD inline gram_schmidt_qr<T> qr_decompose(const mat3<T>& l, T tol) noexcep
                 f.u[c][r] += d;
                 v -= f.q[r] * d;
             }
+        for (int r = 0; r < c; ++r) f.u[c][r] = std::ldexp(f.u[c][r], e);
         const T s = length(v);
-        if (s > tol * n) {
+        const T scale = std::ldexp(s, e);  // 0 where the column's own scale underflows T
+        if (s > tol * n && scale > T(0)) {
             f.q[c] = normalize(v);
-            f.u[c][c] = s;
+            f.u[c][c] = scale;
         } else {
             f.dependent[c] = true;
             ++f.n_dependent;
