@@ -39,7 +39,7 @@
 #endif
 
 // XFORM_SIMD_X86: the level is one of the x86 ones (sse2, sse4, avx2, avx512), so the kernels of
-// detail/simd*.hpp (intrinsics from <immintrin.h>) are compiled. XFORM_IS_CONSTANT_EVALUATED()
+// detail/simd*.hpp (SSE2 intrinsics from <emmintrin.h>) are compiled. XFORM_IS_CONSTANT_EVALUATED()
 // routes constant evaluation to the scalar reference path (GCC 9+ and Clang 9+ accept the builtin
 // in C++17 too); where it is unknown it is true, so only the scalar path is ever taken.
 #if XFORM_SIMD_LEVEL >= 1 && !defined(__ARM_NEON) && (defined(__SSE2__) || defined(_M_X64))

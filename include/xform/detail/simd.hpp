@@ -10,7 +10,10 @@
 #include "../config.hpp"
 
 #if XFORM_SIMD_X86
-#include <immintrin.h>
+// SSE and SSE2 only (about 30 ms to parse, where <immintrin.h>, which the AVX and FMA intrinsics
+// need, costs about 450 ms in every translation unit): the kernels are 128-bit, and the fused
+// multiply-add is the compiler builtin that _mm_fmadd_ps wraps (GCC and Clang alike).
+#include <emmintrin.h>
 
 XFORM_NAMESPACE_BEGIN
 namespace detail {
@@ -20,7 +23,8 @@ namespace simd {
 /// roundings), the same as the scalar reference compiled for that target.
 XFORM_INLINE __m128 madd(__m128 a, __m128 b, __m128 c) noexcept {
 #if defined(__FMA__)
-    return _mm_fmadd_ps(a, b, c);
+    return reinterpret_cast<__m128>(__builtin_ia32_vfmaddps(reinterpret_cast<__v4sf>(a), reinterpret_cast<__v4sf>(b),
+                                                             reinterpret_cast<__v4sf>(c)));
 #else
     return _mm_add_ps(_mm_mul_ps(a, b), c);
 #endif
@@ -29,12 +33,6 @@ XFORM_INLINE __m128 madd(__m128 a, __m128 b, __m128 c) noexcept {
 /// Flips the sign of the lanes whose mask lane is -0.0f (exactly, as scalar negation does).
 XFORM_INLINE __m128 flip_sign(__m128 v, __m128 mask) noexcept { return _mm_xor_ps(v, mask); }
 
-#if XFORM_SIMD_LEVEL >= 3
-XFORM_INLINE __m256 madd(__m256 a, __m256 b, __m256 c) noexcept { return _mm256_fmadd_ps(a, b, c); }
-#endif
-#if XFORM_SIMD_LEVEL >= 4
-XFORM_INLINE __m512 madd(__m512 a, __m512 b, __m512 c) noexcept { return _mm512_fmadd_ps(a, b, c); }
-#endif
 
 } // namespace simd
 } // namespace detail
