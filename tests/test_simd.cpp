@@ -182,7 +182,9 @@ TEST(Simd, PublicFunctionsCallTheKernelsAtRunTime) {
     for (int i = 0; i < 100; ++i) {
         const m4 a = random_m4(r), b = random_m4(r);
         const v4 v = random_v4(r);
-        const m4 p = a * b, ps = xform::detail::mul_simd(a, b);
+        // mat4 * mat4 takes the kernel where it pays (XFORM_SIMD_MAT4_PRODUCT: not with GCC at
+        // avx2 and avx512, which vectorizes the scalar product better), the scalar path otherwise.
+        const m4 p = a * b, ps = XFORM_SIMD_MAT4_PRODUCT ? xform::detail::mul_simd(a, b) : xform::detail::mul_scalar(a, b);
         const v4 q = a * v, qs = xform::detail::mul_simd(a, v);
         const m4 x = xform::inverse(a), xs = xform::detail::inverse_simd(a);
         EXPECT_TRUE(same_bits(p.data(), ps.data(), 16));

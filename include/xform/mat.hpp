@@ -264,7 +264,7 @@ template <class T>
 [[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat3<T> operator*(const mat3<T>& a, const mat3<T>& b) noexcept { return {a * b[0], a * b[1], a * b[2]}; }
 template <class T>
 [[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat4<T> operator*(const mat4<T>& a, const mat4<T>& b) noexcept {
-#if XFORM_SIMD_X86
+#if XFORM_SIMD_X86 && XFORM_SIMD_MAT4_PRODUCT
     if constexpr (std::is_same_v<T, float>)
         if (!XFORM_IS_CONSTANT_EVALUATED()) return detail::mul_simd(a, b);
 #endif

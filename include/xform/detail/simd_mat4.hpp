@@ -8,9 +8,21 @@
 #ifndef XFORM_DETAIL_SIMD_MAT4_HPP
 #define XFORM_DETAIL_SIMD_MAT4_HPP
 
+#include <cstring>
+
 #include "simd.hpp"
 
 #if XFORM_SIMD_X86
+
+// Whether `mat4 * mat4` calls the kernel: GCC vectorizes the scalar product of the avx2 and
+// avx512 levels by itself and does better than with the kernel (1.15 against 3.0 ns a product,
+// and 4.7 against 14.6 ns in a dependent chain, measured in the same run); Clang does not (5.4
+// ns), and the kernel gives it 1.24.
+#if XFORM_SIMD_LEVEL >= 3 && defined(__GNUC__) && !defined(__clang__)
+#define XFORM_SIMD_MAT4_PRODUCT 0
+#else
+#define XFORM_SIMD_MAT4_PRODUCT 1
+#endif
 
 XFORM_NAMESPACE_BEGIN
 namespace detail {
@@ -26,10 +38,36 @@ XFORM_INLINE void mat4_mul_vec4(const float* m, const float* v, float* out) noex
 }
 
 /// out = a * b (b applies first); out may alias a or b (every input is read before the stores).
-/// 128-bit at every x86 level: the 256- and 512-bit forms (two or four columns per register)
-/// need <immintrin.h>, about 450 ms of parsing in every translation unit with GCC 12, for a gain
-/// that GCC's own vectorization of the scalar product already gives (docs/performance.md).
+/// 256-bit at the avx2 and avx512 levels, in vector extensions rather than intrinsics: the AVX
+/// intrinsics need <immintrin.h>, about 450 ms of parsing in every translation unit with GCC 12.
 XFORM_INLINE void mat4_mul(const float* a, const float* b, float* out) noexcept {
+#if XFORM_SIMD_LEVEL >= 3
+    // Two columns of the result per 256-bit register, in the compilers' vector extensions (GCC and
+    // Clang: no <immintrin.h>): a's columns copied into both 128-bit halves, b[j][k] splat within
+    // half j, then one product and three multiply-adds (fused as the scalar path is: by the
+    // compiler's contraction, so -ffp-contract=off leaves both unfused).
+    using v4 = float __attribute__((vector_size(16)));
+    using v8 = float __attribute__((vector_size(32)));
+    v4 c[4];
+    v8 b01, b23;
+    std::memcpy(c, a, sizeof c);
+    std::memcpy(&b01, b, sizeof b01);
+    std::memcpy(&b23, b + 8, sizeof b23);
+    const v8 a0 = __builtin_shufflevector(c[0], c[0], 0, 1, 2, 3, 0, 1, 2, 3);
+    const v8 a1 = __builtin_shufflevector(c[1], c[1], 0, 1, 2, 3, 0, 1, 2, 3);
+    const v8 a2 = __builtin_shufflevector(c[2], c[2], 0, 1, 2, 3, 0, 1, 2, 3);
+    const v8 a3 = __builtin_shufflevector(c[3], c[3], 0, 1, 2, 3, 0, 1, 2, 3);
+    v8 r01 = a0 * __builtin_shufflevector(b01, b01, 0, 0, 0, 0, 4, 4, 4, 4);
+    v8 r23 = a0 * __builtin_shufflevector(b23, b23, 0, 0, 0, 0, 4, 4, 4, 4);
+    r01 = a1 * __builtin_shufflevector(b01, b01, 1, 1, 1, 1, 5, 5, 5, 5) + r01;
+    r23 = a1 * __builtin_shufflevector(b23, b23, 1, 1, 1, 1, 5, 5, 5, 5) + r23;
+    r01 = a2 * __builtin_shufflevector(b01, b01, 2, 2, 2, 2, 6, 6, 6, 6) + r01;
+    r23 = a2 * __builtin_shufflevector(b23, b23, 2, 2, 2, 2, 6, 6, 6, 6) + r23;
+    r01 = a3 * __builtin_shufflevector(b01, b01, 3, 3, 3, 3, 7, 7, 7, 7) + r01;
+    r23 = a3 * __builtin_shufflevector(b23, b23, 3, 3, 3, 3, 7, 7, 7, 7) + r23;
+    std::memcpy(out, &r01, sizeof r01);
+    std::memcpy(out + 8, &r23, sizeof r23);
+#else
     // One column at a time; b's elements broadcast from memory (loads, not shuffles).
     const __m128 a0 = _mm_loadu_ps(a), a1 = _mm_loadu_ps(a + 4), a2 = _mm_loadu_ps(a + 8), a3 = _mm_loadu_ps(a + 12);
     __m128 r[4];
@@ -41,6 +79,7 @@ XFORM_INLINE void mat4_mul(const float* a, const float* b, float* out) noexcept 
         r[j] = madd(a3, _mm_set1_ps(bj[3]), c);
     }
     for (int j = 0; j < 4; ++j) _mm_storeu_ps(out + 4 * j, r[j]);
+#endif
 }
 
 /// out = the inverse of m by the adjugate, as detail::adjugate (inverse.hpp) computes it: the 2x2
