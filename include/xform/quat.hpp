@@ -194,6 +194,8 @@ XFORM_HD XFORM_COLD vec_norm_w<T> vec_norm_w_rescaled(const vec3<T>& v, T n, T w
     if (!(m > T(0)) || m > detail::limits<T>::max()) return {v, n, w};
     int e = 0;
     static_cast<void>(std::frexp(m, &e));
+    // A subnormal v beside |w| >= 1/2 is a subnormal angle: scaling down would round v's bits away.
+    if (e > 0 && !(n > detail::limits<T>::max())) return {v, n, w};
     const vec3<T> s(std::ldexp(v.x, -e), std::ldexp(v.y, -e), std::ldexp(v.z, -e));
     return {s, length(s), std::ldexp(w, -e)};
 }
