@@ -105,9 +105,10 @@ TYPED_TEST(RotationExtremes, ExpOfHugeRotationVectorsStaysUnit) {
     const T big = T(1) / std::numeric_limits<T>::min();  // sin(theta/2) / theta subnormal above this
     xt::rng g(20261224u);
     for (int i = 0; i < 2000; ++i) {
-        const T s = i == 0 ? M : static_cast<T>(xt::uniform_t<double>(g, double(big), double(M)));
+        const T s = i == 0 ? M : static_cast<T>(xt::uniform_t<double>(g, static_cast<ld>(big), static_cast<ld>(M)));
         const xt::lvec3 dir = xt::normalize(xt::lvec3{xt::uniform_t<ld>(g, -1, 1), xt::uniform_t<ld>(g, -1, 1), xt::uniform_t<ld>(g, -1, 1)});
-        const xform::vec3<T> r(T(dir.x * s * ld(0.57)), T(dir.y * s * ld(0.57)), T(dir.z * s * ld(0.57)));
+        const ld sl = static_cast<ld>(s) * ld(0.57);
+        const xform::vec3<T> r(T(dir.x * sl), T(dir.y * sl), T(dir.z * sl));
         const xform::quat<T> q = xform::quat_from_rotation_vector(r);
         // The angle of a huge r is ill-conditioned (|r| rounded by 1/2 ulp moves sin(|r|/2) by up
         // to |r| eps / 4 radians): the reference takes T's rounded |r| = length(r), exactly as
