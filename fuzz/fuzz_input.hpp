@@ -41,6 +41,18 @@ using ld = long double;
         if (!(__VA_ARGS__)) ::fz::fail(__FILE__, __LINE__, #__VA_ARGS__); \
     } while (0)
 
+/// The libFuzzer entry point of a harness whose `template <class T> void run(fz::reader&)` (in
+/// the harness's own namespace scope) takes the input: the first byte picks float or double.
+#define FZ_FLOAT_AND_DOUBLE_ENTRY_POINT                                                   \
+    extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) { \
+        fz::reader in(data, size);                                                        \
+        if (in.byte() & 1u)                                                               \
+            run<double>(in);                                                              \
+        else                                                                              \
+            run<float>(in);                                                               \
+        return 0;                                                                         \
+    }
+
 /// Debug output, compiled in only with -DFZ_TRACE (to read what a crashing input decodes to).
 #ifdef FZ_TRACE
 #define FZ_LOG(...) std::fprintf(stderr, __VA_ARGS__)

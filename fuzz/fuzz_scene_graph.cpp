@@ -455,11 +455,4 @@ void run(fz::reader& in) {
 
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    fz::reader in(data, size);
-    if (in.byte() & 1u)
-        run<double>(in);
-    else
-        run<float>(in);
-    return 0;
-}
+FZ_FLOAT_AND_DOUBLE_ENTRY_POINT
