@@ -107,14 +107,19 @@ template <class T>
 XFORM_HD inline gram_schmidt_qr<T> qr_decompose(const mat3<T>& l, T tol) noexcept {
     gram_schmidt_qr<T> f;
     for (int c = 0; c < 3; ++c) {
-        // Column c scaled by a power of two (exact) so that its largest entry is in [1/2, 1): the
-        // projections of a column of subnormal length would round away its bits, and Q would not
-        // be orthonormal. U's column c is scaled back at the end (bitwise the unscaled result
-        // wherever nothing under- or overflows).
-        const T m = max_abs(l[c]);
+        // A column whose squared length under- or overflows is scaled by a power of two (exact)
+        // so that its largest entry is in [1/2, 1): the projections of a column of subnormal
+        // length would round away its bits, and Q would not be orthonormal. U's column c is
+        // scaled back below. Other columns take no scaling (e == 0), bitwise as before.
+        vec3<T> v = l[c];
         int e = 0;
-        if (m > T(0) && m <= detail::limits<T>::max()) static_cast<void>(std::frexp(m, &e));
-        vec3<T> v(std::ldexp(l[c].x, -e), std::ldexp(l[c].y, -e), std::ldexp(l[c].z, -e));
+        if (!detail::sq_norm_safe(dot(v, v))) {
+            const T m = max_abs(v);
+            if (m > T(0) && m <= detail::limits<T>::max()) {
+                static_cast<void>(std::frexp(m, &e));
+                v = vec3<T>(std::ldexp(v.x, -e), std::ldexp(v.y, -e), std::ldexp(v.z, -e));
+            }
+        }
         const T n = length(v);
         for (int pass = 0; pass < 2; ++pass)
             for (int r = 0; r < c; ++r) {
@@ -123,9 +128,12 @@ XFORM_HD inline gram_schmidt_qr<T> qr_decompose(const mat3<T>& l, T tol) noexcep
                 f.u[c][r] += d;
                 v -= f.q[r] * d;
             }
-        for (int r = 0; r < c; ++r) f.u[c][r] = std::ldexp(f.u[c][r], e);
         const T s = length(v);
-        const T scale = std::ldexp(s, e);  // 0 where the column's own scale underflows T
+        T scale = s;
+        if (e != 0) {
+            for (int r = 0; r < c; ++r) f.u[c][r] = std::ldexp(f.u[c][r], e);
+            scale = std::ldexp(s, e);  // 0 where the column's own scale underflows T
+        }
         if (s > tol * n && scale > T(0)) {
             f.q[c] = normalize(v);
             f.u[c][c] = scale;
