@@ -181,6 +181,13 @@ int main() {
     check(approx_equal(moved[1], transform_point(move, pts[1])), "transform_points is transform_point per element");
     rotate_vectors(quat_from_axis_angle(vec3f(0, 0, 1), 0.5f), pts.data(), pts.data(), pts.size());  // in place
     check(approx_equal(pts[0], vec3f(std::cos(0.5f), std::sin(0.5f), 0)), "rotate_vectors, in place");
+    const std::vector<euler_angles<float>> angles = {{0.1f, 0.2f, 0.3f}, {-1.0f, 0.5f, 2.0f}};
+    std::vector<mat3f> mats(angles.size());
+    euler_to_mat3s(euler_order::intrinsic_xyz, angles.data(), mats.data(), angles.size());  // vectorized sincos
+    check(approx_equal(mats[1], euler_to_mat3(euler_order::intrinsic_xyz, angles[1]), 3), "euler_to_mat3s within 3 eps");
+    std::vector<quatf> qs(pts.size());
+    quats_from_rotation_vectors(pts.data(), qs.data(), pts.size());  // the exponential map, per element
+    check(approx_equal(qs[2], quat_from_rotation_vector(pts[2]), 2), "quats_from_rotation_vectors within 2 eps");
 
     std::printf("%s\n", failures ? "tour: FAILED" : "tour: all claims hold");
     return failures ? EXIT_FAILURE : EXIT_SUCCESS;
