@@ -21,6 +21,7 @@ option(XFORM_TEST_PACKAGING
     "With XFORM_BUILD_TESTS: add the ctest cases (label packaging) that install xform and build consumer projects"
     ${XFORM_IS_TOP_LEVEL})
 option(XFORM_BUILD_FUZZERS "Build the libFuzzer harnesses (Clang only)" OFF)
+option(XFORM_BUILD_SWEEPS "With XFORM_BUILD_TESTS: build the long sweeps (ctest label sweep) and the docs/accuracy.md generator" ON)
 
 include(GNUInstallDirs)
 

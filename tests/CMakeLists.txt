@@ -25,17 +25,23 @@ endfunction()
 foreach(src ${XFORM_TEST_SOURCES})
     xform_add_test_executable(${src} conformance)
 endforeach()
-foreach(src ${XFORM_SWEEP_SOURCES})
-    xform_add_test_executable(${src} sweep)
-endforeach()
+# XFORM_BUILD_SWEEPS=OFF (the sanitizer CI tiers, which run neither) leaves out the sweeps and the
+# accuracy report below: they are the heaviest translation units to instrument.
+if(XFORM_BUILD_SWEEPS)
+    foreach(src ${XFORM_SWEEP_SOURCES})
+        xform_add_test_executable(${src} sweep)
+    endforeach()
+endif()
 
 # Further ctest cases (packaging, standalone headers, fast-math warning) live here:
 include(${CMAKE_CURRENT_SOURCE_DIR}/extra_tests.cmake OPTIONAL)
 
 # docs/accuracy.md generator: cmake --build <build> --target accuracy_md
-add_executable(accuracy_report accuracy_report.cpp)
-target_link_libraries(accuracy_report PRIVATE xform_test_support)
-add_custom_target(accuracy_md
-    COMMAND accuracy_report ${PROJECT_SOURCE_DIR}/docs/accuracy.md
-    DEPENDS accuracy_report
-    COMMENT "Regenerating docs/accuracy.md")
+if(XFORM_BUILD_SWEEPS)
+    add_executable(accuracy_report accuracy_report.cpp)
+    target_link_libraries(accuracy_report PRIVATE xform_test_support)
+    add_custom_target(accuracy_md
+        COMMAND accuracy_report ${PROJECT_SOURCE_DIR}/docs/accuracy.md
+        DEPENDS accuracy_report
+        COMMENT "Regenerating docs/accuracy.md")
+endif()
