@@ -19,7 +19,9 @@
 //   euler_to_quats        euler_to_quats(extrinsic_xyz, ...)     out[i] = quat(e)
 //   exp_quats             quats_from_rotation_vectors(in, out)   out[i] = angleAxis(|r|, r / |r|)
 //   exp_mat3s             mat3s_from_rotation_vectors(in, out)   out[i] = mat3_cast(angleAxis(|r|, r / |r|))
-//   (the last four float only: xform's double overloads are the scalar functions in a loop)
+//   log_quats             rotation_vectors(quats, out)           out[i] = axis(q) * angle(q)
+//   log_mat3s             rotation_vectors(mats, out)            q = quat_cast(R); out[i] = axis(q) * angle(q)
+//   (the last six float only: xform's double overloads are the scalar functions in a loop)
 //
 // Sizes. `_1k`: 1024 elements per call, L1-resident, in the harness's scheme (bench_common.hpp):
 // a pool of pool_blocks() blocks of 1024 inputs (one matrix or quaternion per block for the ops
@@ -44,6 +46,9 @@
 //                       output with ordinary stores cannot beat (each store's line is read first:
 //                       read for ownership).
 // Their bytes_per_second counts the input and output bytes, as for the transforms.
+//   batch_transform_points_stream_16m, _stream_8m_d   transform_points(..., batch_store::streaming)
+//                       on the inputs of batch_transform_points_16m / _8m_d: no read for
+//                       ownership of the output lines.
 //
 // Inputs (splitmix64, one stream per op; the `_d` ops use the float op's stream, widened): affine
 // matrices as for transform_point (gen_affine_mat4), points and vectors in (-1, 1)^3, vec4 in
@@ -91,6 +96,9 @@ namespace ops {
 XFORM_BENCH_BATCH_OP_FD(batch_transform_points_1k, B::transform_points(m, a, o, n))
 XFORM_BENCH_BATCH_OP(batch_transform_points_16m, B::transform_points(m, a, o, n))
 XFORM_BENCH_BATCH_OP(batch_transform_points_8m_d, B::transform_points(m, a, o, n))
+// xform only: the same transforms written with batch_store::streaming (non-temporal stores).
+XFORM_BENCH_BATCH_OP(batch_transform_points_stream_16m, B::transform_points_stream(m, a, o, n))
+XFORM_BENCH_BATCH_OP(batch_transform_points_stream_8m_d, B::transform_points_stream(m, a, o, n))
 XFORM_BENCH_BATCH_OP_FD(batch_transform_vectors_1k, B::transform_vectors(m, a, o, n))
 XFORM_BENCH_BATCH_OP_FD(batch_transform_vec4s_1k, B::transform_vec4s(m, a, o, n))
 // SoA: a holds x, y, z (n each, one after the other), o the three output streams likewise.
@@ -106,6 +114,8 @@ XFORM_BENCH_BATCH_OP(batch_euler_to_mat3s_1k, B::euler_to_mat3s(a, o, n))
 XFORM_BENCH_BATCH_OP(batch_euler_to_quats_1k, B::euler_to_quats(a, o, n))
 XFORM_BENCH_BATCH_OP(batch_exp_quats_1k, B::exp_quats(a, o, n))
 XFORM_BENCH_BATCH_OP(batch_exp_mat3s_1k, B::exp_mat3s(a, o, n))
+XFORM_BENCH_BATCH_OP(batch_log_quats_1k, B::log_quats(a, o, n))
+XFORM_BENCH_BATCH_OP(batch_log_mat3s_1k, B::log_mat3s(a, o, n))
 #undef XFORM_BENCH_BATCH_OP_FD
 #undef XFORM_BENCH_BATCH_OP
 
@@ -430,6 +440,13 @@ void register_batch() {
     add_xform_only(ops::batch_copy_rw_16m::name, name, [](benchmark::State& st) {
         run_batch_copy<ops::batch_copy_rw_16m>(st, kLarge);
     })->Iterations(fixed_passes(kLargePasses));
+    // The same inputs as the two above, the outputs written with non-temporal stores.
+    add_xform_only(ops::batch_transform_points_stream_16m::name, name, [](benchmark::State& st) {
+        run_batch_large<ops::batch_transform_points_stream_16m, float>(st, "batch_transform_points_16m", kLarge);
+    })->Iterations(fixed_passes(kLargePasses));
+    add_xform_only(ops::batch_transform_points_stream_8m_d::name, name, [](benchmark::State& st) {
+        run_batch_large<ops::batch_transform_points_stream_8m_d, double>(st, "batch_transform_points_16m", kLarge / 2);
+    })->Iterations(fixed_passes(kLargePasses));
 #endif
     add_batch_fd<ops::batch_transform_vectors_1k, ops::batch_transform_vectors_1k_d>(
         gen_affine_mat4, gen_vec3, gen_none, out_of<BF::Vec3>{}, out_of<BD::Vec3>{});
@@ -474,6 +491,16 @@ void register_batch() {
     add(ops::batch_exp_mat3s_1k::name, name, [](benchmark::State& st) {
         run_batch_1k<ops::batch_exp_mat3s_1k, float>(st, ops::batch_exp_mat3s_1k::name, gen_none, gen_rotvec, gen_none,
                                                      out_of<BF::Mat3>{});
+    });
+    // The log: unit quaternions with w >= 0 (GLM's angle is wrong for w < -cos(1/2), as
+    // quat_to_rotvec), rotation matrices as to_quats (all four pivots; quat_cast's w >= 0).
+    add(ops::batch_log_quats_1k::name, name, [](benchmark::State& st) {
+        run_batch_1k<ops::batch_log_quats_1k, float>(st, ops::batch_log_quats_1k::name, gen_none, gen_canonical_quat, gen_none,
+                                                     out_of<BF::Vec3>{});
+    });
+    add(ops::batch_log_mat3s_1k::name, name, [](benchmark::State& st) {
+        run_batch_1k<ops::batch_log_mat3s_1k, float>(st, ops::batch_log_mat3s_1k::name, gen_none, gen_rotation_mat3, gen_none,
+                                                     out_of<BF::Vec3>{});
     });
 }
 

@@ -557,8 +557,182 @@ constexpr bool batch_kernels_are_constexpr() {
 static_assert(batch_kernels_are_constexpr<float>());
 static_assert(batch_kernels_are_constexpr<double>());
 
+// ---- to_mat3s and to_quats in blocks -------------------------------------------------------------
+
+/// to_mat3s recomputes by to_mat3 exactly the elements whose squared norm under- or overflows,
+/// wherever they sit in the 64-element blocks (first, last, between two blocks, the tail); the
+/// others come from the vectorized block and equal to_mat3 up to FMA contraction.
+TYPED_TEST(Batch, ToMat3sRareElementsInAnyBlockPositionEqualToMat3) {
+    using T = TypeParam;
+    SCOPED_TRACE(xt::seed_trace());
+    xt::rng r(21);
+    constexpr T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
+    const T tiny = std::numeric_limits<T>::min(), huge = std::numeric_limits<T>::max() / 4;
+    const std::vector<xform::quat<T>> rare = {
+        xform::quat<T>::from_xyzw(0, 0, 0, 0),         xform::quat<T>::from_xyzw(tiny, -tiny, 0, tiny * 3),
+        xform::quat<T>::from_xyzw(huge, huge, 0, -huge), xform::quat<T>::from_xyzw(0, inf, 0, 1),
+        xform::quat<T>::from_xyzw(0, 0, nan, 1),       xform::quat<T>::from_xyzw(T(1e-25), 0, 0, T(2e-25))};
+    const std::size_t n = 200;  // three full blocks and a tail of 8
+    for (const std::size_t at : {std::size_t{0}, std::size_t{63}, std::size_t{64}, std::size_t{130}, std::size_t{199}}) {
+        for (const auto& bad : rare) {
+            std::vector<xform::quat<T>> in;
+            for (std::size_t i = 0; i < n; ++i) in.push_back(xt::from_ld<T>(r.unit_quat()));
+            in[at] = bad;
+            std::vector<xform::mat3<T>> out(n);
+            xform::to_mat3s(in.data(), out.data(), n);
+            for (std::size_t i = 0; i < n; ++i) {
+                const xform::mat3<T> e = xform::to_mat3(in[i]);
+                if (i == at) {
+                    // The rescaled path, called from both sides the same way: the same bits.
+                    EXPECT_TRUE(same_bits(out[i], e) || (all_nan(out[i]) && all_nan(e))) << "rare element " << i;
+                } else {
+                    XT_EXPECT_EQ_UP_TO_FMA(T, out[i], e, 1, 3) << "element " << i;
+                }
+            }
+        }
+    }
+}
+
+/// to_quats' branch-free block computes to_quat's operations (no multiply-add in them, so
+/// nothing to contract): bitwise equal to to_quat on every pivot, on non-rotations (zero,
+/// negative diagonals, scaled) and on NaN, in every block position.
+TYPED_TEST(Batch, ToQuatsBitwiseEqualToQuatOnEveryPivotAndEdge) {
+    using T = TypeParam;
+    SCOPED_TRACE(xt::seed_trace());
+    xt::rng r(22);
+    constexpr T nan = std::numeric_limits<T>::quiet_NaN();
+    std::vector<xform::mat3<T>> in;
+    for (int i = 0; i < 300; ++i) in.push_back(xform::to_mat3(xt::from_ld<T>(r.unit_quat())));
+    // Each pivot exactly (pi about each axis, the identity) and ties between diagonal entries.
+    in.push_back(xform::mat3<T>::identity());
+    in.push_back(xform::mat3<T>(xform::vec3<T>(1, 0, 0), xform::vec3<T>(0, -1, 0), xform::vec3<T>(0, 0, -1)));
+    in.push_back(xform::mat3<T>(xform::vec3<T>(-1, 0, 0), xform::vec3<T>(0, 1, 0), xform::vec3<T>(0, 0, -1)));
+    in.push_back(xform::mat3<T>(xform::vec3<T>(-1, 0, 0), xform::vec3<T>(0, -1, 0), xform::vec3<T>(0, 0, 1)));
+    in.push_back(xform::mat3<T>(xform::vec3<T>(0, 1, 0), xform::vec3<T>(1, 0, 0), xform::vec3<T>(0, 0, -1)));
+    in.push_back(xform::mat3<T>(xform::vec3<T>(T(0)), xform::vec3<T>(T(0)), xform::vec3<T>(T(0))));
+    in.push_back(xform::mat3<T>(xform::vec3<T>(T(-1)), xform::vec3<T>(T(-1)), xform::vec3<T>(T(-1))));
+    in.push_back(xform::mat3<T>(xform::vec3<T>(T(3)), xform::vec3<T>(T(3)), xform::vec3<T>(T(3))));
+    xform::mat3<T> poisoned = in[7];
+    poisoned[1].y = nan;
+    in.push_back(poisoned);
+    poisoned = in[8];
+    poisoned[2].x = nan;
+    in.push_back(poisoned);
+    for (std::size_t shift = 0; shift < 3; ++shift) {  // the edges at other block positions
+        std::rotate(in.begin(), in.begin() + 97, in.end());
+        std::vector<xform::quat<T>> out(in.size());
+        xform::to_quats(in.data(), out.data(), in.size());
+        for (std::size_t i = 0; i < in.size(); ++i) {
+            const xform::quat<T> e = xform::to_quat(in[i]);
+            EXPECT_TRUE(same_bits(out[i], e) || (all_nan(out[i]) && all_nan(e)))
+                << "element " << i << ": " << out[i] << " vs to_quat " << e;
+        }
+    }
+}
+
+// ---- batch_store::streaming ---------------------------------------------------------------------
+
+/// The streaming overloads compute each block with the ordinary kernel and only store it
+/// differently: equal to the default overloads (bitwise, up to the kernels' own FMA freedom),
+/// for every count around the 256-element block and every alignment of the output (offsets of
+/// 0 to 3 elements, so the 16-byte aligned middle starts anywhere), in place too, and with the
+/// elements before and after the output range untouched.
+TYPED_TEST(Batch, StreamingStoresEqualNormalStores) {
+    using T = TypeParam;
+    SCOPED_TRACE(xt::seed_trace());
+    xt::rng r(23);
+    const xform::mat4<T> m = xt::random_affine<T>(r), g = xt::random_mat4<T>(r);
+    const xform::quat<T> q = xt::from_ld<T>(r.unit_quat());
+    constexpr auto S = xform::batch_store::streaming;
+    for (const std::size_t n : {0u, 1u, 2u, 3u, 5u, 255u, 256u, 257u, 1000u}) {
+        for (std::size_t off = 0; off < 4; ++off) {
+            SCOPED_TRACE(testing::Message() << "n " << n << ", offset " << off);
+            const auto pts = random_points<T>(r, n + 8);
+            const auto v4 = random_vec4s<T>(r, n + 8);
+            const auto run3 = [&](auto normal, auto streaming) {
+                std::vector<xform::vec3<T>> a(n + 8, xform::vec3<T>(7)), b = a, io = pts;
+                normal(pts.data() + off, a.data() + off);
+                streaming(pts.data() + off, b.data() + off);
+                streaming(io.data() + off, io.data() + off);  // in place
+                for (std::size_t i = 0; i < n + 8; ++i) {
+                    if (i < off || i >= off + n) {
+                        EXPECT_TRUE(same_bits(b[i], xform::vec3<T>(7))) << "outside the output, element " << i;
+                        EXPECT_TRUE(same_bits(io[i], pts[i])) << "outside the output (in place), element " << i;
+                    } else {
+                        XT_EXPECT_EQ_UP_TO_FMA(T, b[i], a[i], 30, 4) << "element " << i;
+                        XT_EXPECT_EQ_UP_TO_FMA(T, io[i], a[i], 30, 4) << "in place, element " << i;
+                    }
+                }
+            };
+            run3([&](const xform::vec3<T>* in, xform::vec3<T>* out) { xform::transform_points(m, in, out, n); },
+                 [&](const xform::vec3<T>* in, xform::vec3<T>* out) { xform::transform_points(m, in, out, n, S); });
+            run3([&](const xform::vec3<T>* in, xform::vec3<T>* out) { xform::transform_vectors(m, in, out, n); },
+                 [&](const xform::vec3<T>* in, xform::vec3<T>* out) { xform::transform_vectors(m, in, out, n, S); });
+            run3([&](const xform::vec3<T>* in, xform::vec3<T>* out) { xform::rotate_vectors(q, in, out, n); },
+                 [&](const xform::vec3<T>* in, xform::vec3<T>* out) { xform::rotate_vectors(q, in, out, n, S); });
+            std::vector<xform::vec4<T>> a(n + 8, xform::vec4<T>(7)), b = a, io = v4;
+            xform::transform_vec4s(g, v4.data() + off, a.data() + off, n);
+            xform::transform_vec4s(g, v4.data() + off, b.data() + off, n, S);
+            xform::transform_vec4s(g, io.data() + off, io.data() + off, n, S);
+            for (std::size_t i = 0; i < n + 8; ++i) {
+                if (i < off || i >= off + n) {
+                    EXPECT_TRUE(same_bits(b[i], xform::vec4<T>(7))) << "vec4s: outside the output, element " << i;
+                    EXPECT_TRUE(same_bits(io[i], v4[i])) << "vec4s: outside the output (in place), element " << i;
+                } else {
+                    XT_EXPECT_EQ_UP_TO_FMA(T, b[i], a[i], 30, 4) << "vec4s: element " << i;
+                    XT_EXPECT_EQ_UP_TO_FMA(T, io[i], a[i], 30, 4) << "vec4s: in place, element " << i;
+                }
+            }
+            // The normal-store overload taking batch_store::normal is the default one.
+            std::vector<xform::vec3<T>> c(n + 8);
+            xform::transform_points(m, pts.data() + off, c.data() + off, n, xform::batch_store::normal);
+            std::vector<xform::vec3<T>> d(n + 8);
+            xform::transform_points(m, pts.data() + off, d.data() + off, n);
+            for (std::size_t i = 0; i < n + 8; ++i) XT_EXPECT_EQ_UP_TO_FMA(T, c[i], d[i], 30, 4) << "normal, element " << i;
+        }
+    }
+    xform::transform_points<T>(m, nullptr, nullptr, 0, S);  // n == 0: nothing read or written
+    xform::rotate_vectors<T>(q, nullptr, nullptr, 0, S);
+}
+
 // ---- std::span overloads (C++20) ----------------------------------------------------------------
 #if defined(__cpp_lib_span)
+
+/// The batch_store span overloads refuse a short output (nothing written) and otherwise equal the
+/// pointer forms with the same batch_store (the same instantiation: bitwise).
+TYPED_TEST(Batch, StreamingSpanOverloadsEqualThePointerFormsAndRefuseShortOutputs) {
+    using T = TypeParam;
+    using V3 = xform::vec3<T>;
+    using V4 = xform::vec4<T>;
+    SCOPED_TRACE(xt::seed_trace());
+    xt::rng r(24);
+    const std::size_t n = 300;
+    const xform::mat4<T> m = xt::random_affine<T>(r);
+    const xform::quat<T> q = xt::from_ld<T>(r.unit_quat());
+    const std::vector<V3> pts = random_points<T>(r, n);
+    const std::vector<V4> v4 = random_vec4s<T>(r, n);
+    constexpr auto S = xform::batch_store::streaming;
+    std::vector<V3> short_out(n - 1, V3(T(7))), out(n), ref(n);
+    EXPECT_FALSE(xform::transform_points(m, pts, std::span<V3>(short_out), S));
+    EXPECT_FALSE(xform::transform_vectors(m, pts, std::span<V3>(short_out), S));
+    EXPECT_FALSE(xform::rotate_vectors(q, pts, std::span<V3>(short_out), S));
+    for (const V3& v : short_out) EXPECT_EQ(v, V3(T(7)));
+    EXPECT_TRUE(xform::transform_points(m, pts, std::span<V3>(out), S));
+    xform::transform_points(m, pts.data(), ref.data(), n, S);
+    EXPECT_TRUE(out == ref);
+    EXPECT_TRUE(xform::transform_vectors(m, pts, std::span<V3>(out), S));
+    xform::transform_vectors(m, pts.data(), ref.data(), n, S);
+    EXPECT_TRUE(out == ref);
+    EXPECT_TRUE(xform::rotate_vectors(q, pts, std::span<V3>(out), S));
+    xform::rotate_vectors(q, pts.data(), ref.data(), n, S);
+    EXPECT_TRUE(out == ref);
+    std::vector<V4> short4(n - 1, V4(T(7))), out4(n), ref4(n);
+    EXPECT_FALSE(xform::transform_vec4s(m, v4, std::span<V4>(short4), S));
+    for (const V4& v : short4) EXPECT_EQ(v, V4(T(7)));
+    EXPECT_TRUE(xform::transform_vec4s(m, v4, std::span<V4>(out4), S));
+    xform::transform_vec4s(m, v4.data(), ref4.data(), n, S);
+    EXPECT_TRUE(out4 == ref4);
+}
 
 TYPED_TEST(Batch, SpanOverloadsEqualThePointerFormsAndRefuseShortOutputs) {
     using T = TypeParam;

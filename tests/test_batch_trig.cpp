@@ -1,6 +1,7 @@
 // The trigonometric batch kernels (include/xform/batch.hpp: euler_to_mat3s, euler_to_quats,
-// quats_from_rotation_vectors, mat3s_from_rotation_vectors) and their vectorized float sine and
-// cosine (include/xform/detail/sincos.hpp). What is proved:
+// quats_from_rotation_vectors, mat3s_from_rotation_vectors, rotation_vectors) and their
+// vectorized float sine and cosine (include/xform/detail/sincos.hpp) and arc tangent
+// (include/xform/detail/atan2.hpp). What is proved:
 //  - sincos: at most 2 ulp (measured, printed) against long double references of the float
 //    input (tests/support/sincos_accuracy.hpp), on every 29th float of [-pi, pi] at -O2 (every
 //    float in tests/sweep_sincos.cpp; every 997th under the sanitizers), on a strided sweep of
@@ -16,6 +17,12 @@
 //    256, 257, 1000} at unaligned addresses; the worst cases are printed ([measured]);
 //  - non-finite input: NaN exactly where the scalar function gives NaN, nowhere else, and no
 //    effect on the other elements;
+//  - the arc tangent: at most 2 ulp against atan2l on a strided sweep of every ratio in [0, 1]
+//    in both octants (every ratio in tests/sweep_atan2.cpp), the reduction's switch at 1/2, and
+//    random pairs over 2^-60 .. 2^60; rotation_vectors of quaternions and matrices (angles near
+//    0, generic, near pi, some non-unit q) within a bound derived from its roundings of the long
+//    double log and of rotation_vector, in eps of the angle; every edge (w == 0, zero, tiny, huge,
+//    NaN, infinite) in any block position is rotation_vector's result bitwise;
 //  - double: the scalar functions (bitwise); C++20: the span overloads.
 #include <algorithm>
 #include <array>
@@ -61,9 +68,11 @@ constexpr ld kExpMat3VsScalar = 3, kExpMat3VsRef = 3;
 constexpr std::size_t kSizes[] = {0, 1, 2, 3, 7, 31, 255, 256, 257, 1000};
 
 #if defined(XT_TRIG_SANITIZED)
-constexpr std::uint32_t kPiStride = 997, kWideStride = 99991;
+constexpr std::uint32_t kPiStride = 997, kWideStride = 99991, kAtanStride = 99991;
+constexpr int kAtanRandom = 20000;
 #else
-constexpr std::uint32_t kPiStride = 29, kWideStride = 1009;
+constexpr std::uint32_t kPiStride = 29, kWideStride = 1009, kAtanStride = 1009;
+constexpr int kAtanRandom = 1000000;
 #endif
 
 std::uint32_t bits(float x) {
@@ -557,11 +566,165 @@ TEST(BatchExp, DoubleIsTheScalarLoop) {
     }
 }
 
+// ---- the logarithm: rotation_vectors and atan2_q1_kernel ----------------------------------------
+
+/// |got - ref| in ulp of ref rounded to float.
+ld atan_ulp(float got, ld ref) {
+    const float r = static_cast<float>(ref);
+    const ld u = static_cast<ld>(std::nextafter(std::fabs(r), std::numeric_limits<float>::infinity()) - std::fabs(r));
+    return std::fabs(static_cast<ld>(got) - ref) / u;
+}
+
+TEST(BatchLog, Atan2KernelWithin2Ulp) {
+    // Every kAtanStride-th float ratio t in [0, 1] as (t, 1) and (1, t): both octants, both
+    // reductions and the switch between them at t = 1/2; then pairs spread over 2^-60 .. 2^60.
+    ld worst = 0;
+    float wy = 0, wx = 0;
+    const auto check = [&](float y, float x) {
+        const ld e = atan_ulp(xform::detail::atan2_q1_kernel(y, x), std::atan2(static_cast<ld>(y), static_cast<ld>(x)));
+        if (!(e <= worst)) worst = e, wy = y, wx = x;
+    };
+    for (std::uint32_t b = 0; b <= bits(1.0f); b += kAtanStride) {
+        float t;
+        std::memcpy(&t, &b, sizeof t);
+        if (t != 0.0f) check(1.0f, t);
+        check(t, 1.0f);
+    }
+    for (const float t : {0.5f, std::nextafter(0.5f, 0.0f), std::nextafter(0.5f, 1.0f), 1.0f, std::nextafter(1.0f, 0.0f),
+                          0.414213562f, 1e-30f, 1e-45f, 3e38f})
+        check(t, 1.0f), check(1.0f, t);
+    xt::rng r(31);
+    for (int i = 0; i < kAtanRandom; ++i)
+        check(static_cast<float>(std::exp2(r.uniform(-60, 60))), static_cast<float>(std::exp2(r.uniform(-60, 60))));
+    EXPECT_LE(worst, 2) << "at (" << wy << ", " << wx << ")";
+    std::printf("[measured] atan2_q1_kernel: %.3Lf ulp worst (at y = %a, x = %a)\n", worst, static_cast<double>(wy),
+                static_cast<double>(wx));
+    EXPECT_EQ(xform::detail::atan2_q1_kernel(0.0f, 1.0f), 0.0f);
+    EXPECT_EQ(xform::detail::atan2_q1_kernel(1.0f, 0.0f), static_cast<float>(xt::rng::pi() / 2));
+    EXPECT_EQ(xform::detail::atan2_q1_kernel(2.0f, 2.0f), static_cast<float>(xt::rng::pi() / 4));
+}
+
+/// The long double log of a float quaternion: (v / |v|) 2 atan2(|v|, |w|), v folded to w >= 0.
+xt::lvec3 log_lvec(const quat<float>& q) {
+    const ld s = q.w < 0 ? -1 : 1;
+    const xt::lvec3 v{s * static_cast<ld>(q.x), s * static_cast<ld>(q.y), s * static_cast<ld>(q.z)};
+    const ld n = xt::length(v);
+    if (n == 0) return {0, 0, 0};
+    const ld k = 2 * std::atan2(n, std::fabs(static_cast<ld>(q.w))) / n;
+    return {v.x * k, v.y * k, v.z * k};
+}
+std::array<ld, 3> comps(const vec3<float>& v) { return {static_cast<ld>(v.x), static_cast<ld>(v.y), static_cast<ld>(v.z)}; }
+std::array<ld, 3> comps(const xt::lvec3& v) { return {v.x, v.y, v.z}; }
+
+/// Rotation-vector error in eps of the angle (at least eps of 1e-3 rad, the smallest angle
+/// sampled), NaN-aware.
+ld log_err(const std::array<ld, 3>& a, const std::array<ld, 3>& b, ld theta) {
+    return err_eps(a, b) / std::max(theta, ld(1e-3));
+}
+
+// Analysis of the bound against long double, relative to theta: the arc tangent 2 ulp of
+// theta/2 (at most 2 eps relative), |v| by sqrt of the rounded dot (0.75 + 0.5 eps), theta / n
+// and the product v k (0.5 + 0.5 eps): 4.25; asserted 5. Against the scalar function, which
+// differs only in the arc tangent (std::atan2: within 1 ulp on glibc) and the FMA contraction of
+// the dot: 3 + 0.75, asserted 4.
+constexpr ld kLogVsRef = 5, kLogVsScalar = 4;
+
+TEST(BatchLog, RandomQuaternionsAndMatrices) {
+    xt::rng r(32);
+    std::vector<quat<float>> in;
+    std::vector<mat3<float>> rs;
+    for (int i = 0; i < 3000; ++i) {
+        xt::lquat q = r.unit_quat();
+        if (i % 3 == 1) {  // near the identity: angle in (0, 1e-2)
+            const xt::lvec3 u = r.unit_vector();
+            const ld h = r.uniform(5e-4L, 5e-3L);
+            q = {u.x * std::sin(h), u.y * std::sin(h), u.z * std::sin(h), std::cos(h)};
+        } else if (i % 3 == 2) {  // near pi: |w| small, either sign
+            const xt::lvec3 u = r.unit_vector();
+            const ld h = xt::rng::pi() / 2 - r.uniform(-1e-2L, 1e-2L);
+            q = {u.x * std::sin(h), u.y * std::sin(h), u.z * std::sin(h), std::cos(h)};
+        }
+        const ld scale = i % 5 == 0 ? r.uniform(0.5L, 2.0L) : 1;  // some non-unit
+        in.push_back(quat<float>::from_xyzw(static_cast<float>(q.x * scale), static_cast<float>(q.y * scale),
+                                            static_cast<float>(q.z * scale), static_cast<float>(q.w * scale)));
+        rs.push_back(xform::to_mat3(xt::from_ld<float>(q)));
+    }
+    ld ws = 0, wr = 0, wms = 0;
+    for (const std::size_t n : kSizes) {
+        if (n > in.size()) continue;
+        const auto out = run_unaligned<quat<float>, vec3<float>>(
+            in, n, [](const quat<float>* a, vec3<float>* o, std::size_t k) { xform::rotation_vectors(a, o, k); });
+        const auto outm = run_unaligned<mat3<float>, vec3<float>>(
+            rs, n, [](const mat3<float>* a, vec3<float>* o, std::size_t k) { xform::rotation_vectors(a, o, k); });
+        for (std::size_t i = 0; i < n; ++i) {
+            const xt::lvec3 ref = log_lvec(in[i]);
+            const ld theta = xt::length(ref);
+            const ld es = log_err(comps(out[i]), comps(xform::rotation_vector(in[i])), theta);
+            const ld er = log_err(comps(out[i]), comps(ref), theta);
+            EXPECT_LE(es, kLogVsScalar) << i;
+            EXPECT_LE(er, kLogVsRef) << i;
+            const ld em = log_err(comps(outm[i]), comps(xform::rotation_vector(rs[i])), xt::length(log_lvec(xform::to_quat(rs[i]))));
+            EXPECT_LE(em, kLogVsScalar) << "matrix " << i;
+            ws = std::max(ws, es), wr = std::max(wr, er), wms = std::max(wms, em);
+        }
+    }
+    std::printf("[measured] rotation_vectors (float; angles near 0, generic, near pi; some non-unit): %.3Lf eps of the angle vs "
+                "scalar, %.3Lf vs long double; of matrices %.3Lf vs scalar\n",
+                ws, wr, wms);
+}
+
+TEST(BatchLog, EdgeQuaternionsAreTheScalarFunction) {
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    const float big = std::numeric_limits<float>::max(), tiny = std::numeric_limits<float>::denorm_min();
+    const std::vector<quat<float>> rare = {
+        quat<float>::from_xyzw(0, 0, 0, 1),       quat<float>::from_xyzw(0, 0, 0, -1),     quat<float>::from_xyzw(0, 0, 0, 0),
+        quat<float>::from_xyzw(1, 0, 0, 0),       quat<float>::from_xyzw(-1, 0, 0, -0.0f), quat<float>::from_xyzw(0, -1, 1, 0),
+        quat<float>::from_xyzw(1e-30f, 0, 0, 1),  quat<float>::from_xyzw(tiny, tiny, 0, 1), quat<float>::from_xyzw(big, big, 0, 0),
+        quat<float>::from_xyzw(1e30f, 0, 0, 1e30f), quat<float>::from_xyzw(nan, 0, 0, 1),   quat<float>::from_xyzw(0, 0, 0, nan),
+        quat<float>::from_xyzw(inf, 0, 0, 1),     quat<float>::from_xyzw(1, 0, 0, inf),    quat<float>::from_xyzw(1, 2, 3, -inf)};
+    xt::rng r(33);
+    for (const std::size_t at : {std::size_t{0}, std::size_t{63}, std::size_t{64}, std::size_t{99}}) {
+        for (const quat<float>& bad : rare) {
+            std::vector<quat<float>> in;
+            for (int i = 0; i < 100; ++i) in.push_back(xt::from_ld<float>(r.unit_quat()));
+            in[at] = bad;
+            std::vector<vec3<float>> out(in.size());
+            xform::rotation_vectors(in.data(), out.data(), in.size());
+            const vec3<float> e = xform::rotation_vector(bad);
+            EXPECT_TRUE(std::memcmp(&out[at], &e, sizeof e) == 0 || (std::isnan(out[at].x) && std::isnan(e.x)))
+                << "element " << at << ": " << out[at].x << " " << out[at].y << " " << out[at].z << " vs " << e.x << " " << e.y << " "
+                << e.z;
+            for (std::size_t i = 0; i < in.size(); ++i) {
+                if (i != at) {
+                    EXPECT_LE(log_err(comps(out[i]), comps(log_lvec(in[i])), xt::length(log_lvec(in[i]))), kLogVsRef) << i;
+                }
+            }
+        }
+    }
+}
+
+TEST(BatchLog, DoubleIsTheScalarLoop) {
+    xt::rng r(34);
+    std::vector<quat<double>> in;
+    std::vector<mat3<double>> rs;
+    for (int i = 0; i < 19; ++i) in.push_back(xt::from_ld<double>(r.unit_quat()));
+    for (const auto& q : in) rs.push_back(xform::to_mat3(q));
+    std::vector<vec3<double>> out(in.size()), outm(in.size());
+    xform::rotation_vectors(in.data(), out.data(), in.size());
+    xform::rotation_vectors(rs.data(), outm.data(), rs.size());
+    for (std::size_t i = 0; i < in.size(); ++i) {
+        XT_EXPECT_EQ_UP_TO_FMA(double, out[i], xform::rotation_vector(in[i]), 4, 4);
+        XT_EXPECT_EQ_UP_TO_FMA(double, outm[i], xform::rotation_vector(rs[i]), 4, 4);
+    }
+}
+
 TEST(BatchTrig, ZeroCountWithNullPointers) {
     xform::euler_to_mat3s<float>(euler_order::intrinsic_xyz, nullptr, nullptr, 0);
     xform::euler_to_quats<float>(euler_order::extrinsic_zyz, nullptr, nullptr, 0);
     xform::quats_from_rotation_vectors<float>(nullptr, nullptr, 0);
     xform::mat3s_from_rotation_vectors<float>(nullptr, nullptr, 0);
+    xform::rotation_vectors<float>(static_cast<const quat<float>*>(nullptr), nullptr, 0);
+    xform::rotation_vectors<float>(static_cast<const mat3<float>*>(nullptr), nullptr, 0);
     SUCCEED();
 }
 
@@ -591,6 +754,16 @@ TEST(BatchTrig, Spans) {
     EXPECT_FALSE(xform::quats_from_rotation_vectors(std::span<const vec3<float>>(rv), std::span<quat<float>>(q_short)));
     EXPECT_FALSE(xform::mat3s_from_rotation_vectors(std::span<const vec3<float>>(rv), std::span<mat3<float>>(m_short)));
     for (const auto& x : m_short) EXPECT_EQ(x, sentinel);
+    std::vector<vec3<float>> lv(10), lv_short(9, vec3<float>(7.0f)), lp(10);
+    EXPECT_TRUE(xform::rotation_vectors(std::span<const quat<float>>(q), std::span<vec3<float>>(lv)));
+    xform::rotation_vectors(q.data(), lp.data(), 10);
+    EXPECT_TRUE(lv == lp);
+    EXPECT_TRUE(xform::rotation_vectors(std::span<const mat3<float>>(m), std::span<vec3<float>>(lv)));
+    xform::rotation_vectors(m.data(), lp.data(), 10);
+    EXPECT_TRUE(lv == lp);
+    EXPECT_FALSE(xform::rotation_vectors(std::span<const quat<float>>(q), std::span<vec3<float>>(lv_short)));
+    EXPECT_FALSE(xform::rotation_vectors(std::span<const mat3<float>>(m), std::span<vec3<float>>(lv_short)));
+    for (const auto& x : lv_short) EXPECT_EQ(x, vec3<float>(7.0f));
 }
 #endif
 

@@ -14,6 +14,8 @@
 //   euler_to_quats        out[i] = quat(e)                               (extrinsic x-y-z)
 //   exp_quats             t = length(r); out[i] = angleAxis(t, r / t)    (as rotvec_to_quat)
 //   exp_mat3s             mat3_cast(angleAxis(t, r / t))
+//   log_quats             axis(q) * angle(q)                          (as quat_to_rotvec)
+//   log_mat3s             q = quat_cast(R); axis(q) * angle(q)        (as mat3_to_rotvec)
 #ifndef XFORM_BENCH_IMPL_GLM_BATCH_HPP
 #define XFORM_BENCH_IMPL_GLM_BATCH_HPP
 
@@ -97,6 +99,15 @@ struct batch : convert<T> {
         for (std::size_t i = 0; i < n; ++i) {
             const T t = glm::length(in[i]);
             out[i] = glm::mat3_cast(glm::angleAxis(t, in[i] / t));
+        }
+    }
+    XFORM_BENCH_INLINE static void log_quats(const Quat* in, Vec3* out, std::size_t n) noexcept {
+        for (std::size_t i = 0; i < n; ++i) out[i] = glm::axis(in[i]) * glm::angle(in[i]);
+    }
+    XFORM_BENCH_INLINE static void log_mat3s(const Mat3* in, Vec3* out, std::size_t n) noexcept {
+        for (std::size_t i = 0; i < n; ++i) {
+            const Quat q = glm::quat_cast(in[i]);
+            out[i] = glm::axis(q) * glm::angle(q);
         }
     }
 };

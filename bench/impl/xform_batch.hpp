@@ -30,6 +30,10 @@ struct batch : convert<T> {
     XFORM_BENCH_INLINE static void transform_points(const Mat4& m, const Vec3* in, Vec3* out, std::size_t n) noexcept {
         xform::transform_points(m, in, out, n);
     }
+    /// xform only (bench_batch.cpp registers it for bench_xform alone): non-temporal stores.
+    XFORM_BENCH_INLINE static void transform_points_stream(const Mat4& m, const Vec3* in, Vec3* out, std::size_t n) noexcept {
+        xform::transform_points(m, in, out, n, xform::batch_store::streaming);
+    }
     XFORM_BENCH_INLINE static void transform_vectors(const Mat4& m, const Vec3* in, Vec3* out, std::size_t n) noexcept {
         xform::transform_vectors(m, in, out, n);
     }
@@ -68,6 +72,8 @@ struct batch : convert<T> {
     XFORM_BENCH_INLINE static void exp_mat3s(const Vec3* in, Mat3* out, std::size_t n) noexcept {
         xform::mat3s_from_rotation_vectors(in, out, n);
     }
+    XFORM_BENCH_INLINE static void log_quats(const Quat* in, Vec3* out, std::size_t n) noexcept { xform::rotation_vectors(in, out, n); }
+    XFORM_BENCH_INLINE static void log_mat3s(const Mat3* in, Vec3* out, std::size_t n) noexcept { xform::rotation_vectors(in, out, n); }
 };
 
 } // namespace bench::impl

@@ -13,7 +13,8 @@
 //      to_mat3s              out[i] = to_mat3(in[i])                 (rotation.hpp)
 //      to_quats              out[i] = to_quat(in[i])                 (rotation.hpp)
 //      multiply              out[i] = a[i] * b[i], or a * b[i]       (mat.hpp)
-//      euler_to_mat3s, euler_to_quats, quats_from_rotation_vectors, mat3s_from_rotation_vectors:
+//      euler_to_mat3s, euler_to_quats, quats_from_rotation_vectors, mat3s_from_rotation_vectors,
+//      rotation_vectors (the log, of quaternions or matrices):
 //                            the scalar functions of euler.hpp and rotation.hpp (see below)
 //    bit for bit where the compiler cannot fuse multiply-adds, and within FMA contraction
 //    (a few eps of the sum of the absolute products) where it can: the two call sites may be
@@ -32,8 +33,9 @@
 //  - Except the trigonometric kernels (float): euler_to_mat3s, euler_to_quats,
 //    quats_from_rotation_vectors and mat3s_from_rotation_vectors compute their sines and cosines
 //    with a vectorized polynomial (detail/sincos.hpp, at most 1.56 ulp) instead of std::sin and
-//    std::cos, so they agree with euler_to_mat3, euler_to_quat, quat_from_rotation_vector and
-//    mat3_from_rotation_vector within a few eps (stated at each), not bitwise; their double
+//    std::cos, and rotation_vectors its arc tangent (detail/atan2.hpp, at most 1.71 ulp) instead
+//    of std::atan2, so they agree with euler_to_mat3, euler_to_quat, quat_from_rotation_vector,
+//    mat3_from_rotation_vector and rotation_vector within a few eps (stated at each), not bitwise; their double
 //    overloads are the scalar functions in a loop. Their out must not overlap in.
 //
 // C++20: each function has a std::span overload (declared where the library has std::span,
@@ -62,6 +64,8 @@
 #include <type_traits>
 
 #include "affine.hpp"
+#include "detail/atan2.hpp"
+#include "detail/simd.hpp"
 #include "detail/sincos.hpp"
 #include "euler.hpp"
 #include "mat.hpp"
@@ -190,18 +194,267 @@ XFORM_VECTORIZE XFORM_HD inline void rotate_vectors(const quat<T>& q, const vec3
     }
 }
 
-/// out[i] = to_mat3(in[i]) for i < n (exact in scale, zero gives the identity, NaN gives NaN,
-/// element by element). out must not overlap in.
+namespace detail {
+/// Elements per block of to_mat3s and to_quats: a block is copied to (or computed into) local
+/// streams, one per component, so that the arithmetic vectorizes across elements; only the
+/// copies in or out of the 9-entry mat3 layout stay scalar.
+inline constexpr std::size_t batch_quat_block = 64;
+
+// One block of to_mat3s: mat3_from_quat_times(q, 1 / |q|^2) per element (rotation.hpp), the
+// same operations in the same order, into nine local streams, then stored. True when some
+// squared norm under- or overflows (zero, tiny, huge, non-finite q): the caller then recomputes
+// those elements with to_mat3.
 template <class T>
-XFORM_HD inline void to_mat3s(const quat<T>* in, mat3<T>* out, std::size_t n) noexcept {
-    for (std::size_t i = 0; i < n; ++i) out[i] = to_mat3(in[i]);
+XFORM_VECTORIZE inline bool quat_mat3_block(const quat<T>* in, mat3<T>* out, std::size_t n) noexcept {
+    constexpr std::size_t B = batch_quat_block;
+    T e[9][B];
+    std::uint32_t rare = 0;
+    for (std::size_t t = 0; t < n; ++t) {
+        const T x = in[t].x, y = in[t].y, z = in[t].z, w = in[t].w;
+        const T d = x * x + y * y + z * z + w * w;  // dot's order
+        rare |= static_cast<std::uint32_t>(!sq_norm_safe(d));
+        const T s = T(1) / d;
+        const T xx = x * x, yy = y * y, zz = z * z, ww = w * w;
+        const T xy = x * y, xz = x * z, yz = y * z;
+        const T wx = w * x, wy = w * y, wz = w * z;
+        const T s2 = s + s;
+        e[0][t] = ((ww + xx) - (yy + zz)) * s, e[1][t] = (xy + wz) * s2, e[2][t] = (xz - wy) * s2;
+        e[3][t] = (xy - wz) * s2, e[4][t] = ((ww + yy) - (xx + zz)) * s, e[5][t] = (yz + wx) * s2;
+        e[6][t] = (xz + wy) * s2, e[7][t] = (yz - wx) * s2, e[8][t] = ((ww + zz) - (xx + yy)) * s;
+    }
+    for (std::size_t t = 0; t < n; ++t)
+        out[t] = mat3<T>(vec3<T>(e[0][t], e[1][t], e[2][t]), vec3<T>(e[3][t], e[4][t], e[5][t]),
+                         vec3<T>(e[6][t], e[7][t], e[8][t]));
+    return rare != 0;
 }
 
-/// out[i] = to_quat(in[i]) for i < n (Shepperd, w >= 0; assumes rotations). out must not
-/// overlap in.
+// One block of to_quats: to_quat's Shepperd pivot (rotation.hpp) without branches. The entries
+// are copied to local streams; per element the pivot selects one radicand, then one square
+// root, one division, and the components are selected from the six pair sums and differences:
+// the same operations as to_quat's branch, so the same bits.
+template <class T>
+XFORM_VECTORIZE inline void mat3_quat_block(const mat3<T>* in, quat<T>* out, std::size_t n) noexcept {
+    constexpr std::size_t B = batch_quat_block;
+    T r[9][B], rad[B], piv[B], u[6][B];  // r[3 c + k][t]: column c, row k; piv: 0 w, 1 x, 2 y, 3 z
+    for (std::size_t t = 0; t < n; ++t)  // scalar (GCC vectorizes no 9-float group)
+        for (int c = 0; c < 3; ++c) r[3 * c][t] = in[t][c].x, r[3 * c + 1][t] = in[t][c].y, r[3 * c + 2][t] = in[t][c].z;
+    for (std::size_t t = 0; t < n; ++t) {
+        const T m00 = r[0][t], m11 = r[4][t], m22 = r[8][t];
+        const T tr = m00 + m11 + m22;
+        const bool pw = tr >= m00 && tr >= m11 && tr >= m22;  // NaN: no test holds, the z pivot
+        const bool px = !pw && m00 >= m11 && m00 >= m22;
+        const bool py = !pw && !px && m11 >= m22;
+        rad[t] = pw ? T(1) + tr : (px ? (T(1) + m00) - (m11 + m22) : (py ? (T(1) + m11) - (m00 + m22) : (T(1) + m22) - (m00 + m11)));
+        piv[t] = pw ? T(0) : (px ? T(1) : (py ? T(2) : T(3)));
+        // r[1].z - r[2].y, r[2].x - r[0].z, r[0].y - r[1].x: 4w (x, y, z)
+        u[0][t] = r[5][t] - r[7][t], u[1][t] = r[6][t] - r[2][t], u[2][t] = r[1][t] - r[3][t];
+        // r[1].x + r[0].y, r[2].x + r[0].z, r[2].y + r[1].z: 4 (xy, xz, yz)
+        u[3][t] = r[3][t] + r[1][t], u[4][t] = r[6][t] + r[2][t], u[5][t] = r[7][t] + r[5][t];
+    }
+    for (std::size_t t = 0; t < n; ++t) rad[t] = std::sqrt(rad[t]);  // twice the pivot component
+    for (std::size_t t = 0; t < n; ++t) {
+        const T s = rad[t], p = piv[t];
+        const T k = T(0.5) / s, h = s * T(0.5);
+        const T a = u[0][t] * k, b = u[1][t] * k, c = u[2][t] * k, d = u[3][t] * k, e = u[4][t] * k, f = u[5][t] * k;
+        const bool pw = p == T(0), px = p == T(1), py = p == T(2);
+        const T x = pw ? a : (px ? h : (py ? d : e));
+        const T y = pw ? b : (px ? d : (py ? h : f));
+        const T z = pw ? c : (px ? e : (py ? f : h));
+        const T w = pw ? h : (px ? a : (py ? b : c));
+        const T sign = std::copysign(T(1), w);  // w >= 0, as to_quat
+        out[t] = quat<T>::from_xyzw(x * sign, y * sign, z * sign, w * sign);
+    }
+}
+} // namespace detail
+
+/// out[i] = to_mat3(in[i]) for i < n (exact in scale, zero gives the identity, NaN gives NaN,
+/// element by element). Works in blocks of detail::batch_quat_block, vectorized across
+/// elements; an element whose squared norm under- or overflows (zero, tiny, huge, non-finite) is
+/// then recomputed by to_mat3 itself (its rescaled path). out must not overlap in.
+template <class T>
+XFORM_HD inline void to_mat3s(const quat<T>* in, mat3<T>* out, std::size_t n) noexcept {
+#if !defined(__CUDA_ARCH__)
+    constexpr std::size_t B = detail::batch_quat_block;
+    for (std::size_t i = 0; i < n; i += B) {
+        const std::size_t m = n - i < B ? n - i : B;
+        if (detail::quat_mat3_block(in + i, out + i, m))
+            for (std::size_t t = i; t < i + m; ++t)
+                if (!detail::sq_norm_safe(dot(in[t], in[t]))) out[t] = to_mat3(in[t]);
+    }
+#else
+    for (std::size_t i = 0; i < n; ++i) out[i] = to_mat3(in[i]);
+#endif
+}
+
+/// out[i] = to_quat(in[i]) for i < n (Shepperd, w >= 0; assumes rotations). Works in blocks of
+/// detail::batch_quat_block without branches on the pivot, vectorized across elements (random
+/// rotations mispredict to_quat's branch about half the time). out must not overlap in.
 template <class T>
 XFORM_HD inline void to_quats(const mat3<T>* in, quat<T>* out, std::size_t n) noexcept {
+#if !defined(__CUDA_ARCH__)
+    constexpr std::size_t B = detail::batch_quat_block;
+    for (std::size_t i = 0; i < n; i += B) detail::mat3_quat_block(in + i, out + i, n - i < B ? n - i : B);
+#else
     for (std::size_t i = 0; i < n; ++i) out[i] = to_quat(in[i]);
+#endif
+}
+
+// ---- the logarithm (arc tangent batched) ------------------------------------------------------
+
+namespace detail {
+// True when rotation_vectors' vectorized path computes q's rotation vector as rotation_vector(q)
+// does (up to the arc tangent): |v|^2 and |q|^2 neither under- nor overflow and w != 0 (w == 0 is
+// the pi rotation, whose sign rule canonical() applies; NaN fails the tests).
+XFORM_INLINE bool log_fast_path(const quat<float>& q) noexcept {
+    const float d = q.x * q.x + q.y * q.y + q.z * q.z;  // dot's order, as length(q.vec())
+    return static_cast<bool>(static_cast<int>(sq_norm_safe(d)) & static_cast<int>(sq_norm_safe(d + q.w * q.w)) &
+                             static_cast<int>(q.w != 0.0f));
+}
+
+// One block of rotation_vectors: rotation_vector(q) per element (rotation.hpp), the fold to
+// w >= 0, n = |v| by the same square root, theta = 2 atan2(n, |w|) by atan2_q1_kernel and
+// v (theta / n). True when some element is off log_fast_path: the caller recomputes those.
+XFORM_VECTORIZE inline bool log_quat_block(const quat<float>* in, vec3<float>* out, std::size_t n) noexcept {
+    constexpr std::size_t B = batch_quat_block;
+    float nv[B], aw[B];
+    std::uint32_t rare = 0;
+    for (std::size_t t = 0; t < n; ++t) {
+        rare |= static_cast<std::uint32_t>(!log_fast_path(in[t]));
+        nv[t] = in[t].x * in[t].x + in[t].y * in[t].y + in[t].z * in[t].z;
+        aw[t] = std::fabs(in[t].w);
+    }
+    for (std::size_t t = 0; t < n; ++t) nv[t] = std::sqrt(nv[t]);  // |v| (scalar: errno semantics)
+    for (std::size_t t = 0; t < n; ++t) {
+        const float theta = 2.0f * atan2_q1_kernel(nv[t], aw[t]);
+        const float k = std::copysign(theta / nv[t], in[t].w);  // canonical(q) negates q for w < 0
+        out[t] = vec3<float>(in[t].x * k, in[t].y * k, in[t].z * k);
+    }
+    return rare != 0;
+}
+} // namespace detail
+
+/// out[i] = rotation_vector(in[i]) for i < n (rotation.hpp, the log map: the rotation vector of
+/// the rotation q, angle in [0, pi], q and -q alike, any scale). float: theta = 2 atan2(|v|, |w|)
+/// by a vectorized polynomial arc tangent (detail/atan2.hpp, at most 1.5 ulp measured) instead of
+/// std::atan2, in blocks of detail::batch_quat_block. Accuracy (tests/test_batch_trig.cpp):
+/// within 3 eps (measured 1.6) of the long double rotation vector for unit q, per component in
+/// eps of the angle, and within 3 eps (measured 1.5) of the scalar function. An element off the
+/// fast path (w == 0, a squared norm that under- or overflows: zero, tiny, huge, NaN, infinite)
+/// is computed by the scalar function itself, so the edges are its edges (the identity gives 0,
+/// NaN gives NaN). double, and CUDA device code: the scalar function in a loop. out must not
+/// overlap in; n == 0 does nothing.
+template <class T>
+XFORM_HD inline void rotation_vectors(const quat<T>* in, vec3<T>* out, std::size_t n) noexcept {
+#if !defined(__CUDA_ARCH__)
+    if constexpr (std::is_same_v<T, float>) {
+        constexpr std::size_t B = detail::batch_quat_block;
+        for (std::size_t i = 0; i < n; i += B) {
+            const std::size_t m = n - i < B ? n - i : B;
+            if (detail::log_quat_block(in + i, out + i, m))
+                for (std::size_t t = i; t < i + m; ++t)
+                    if (!detail::log_fast_path(in[t])) out[t] = rotation_vector(in[t]);
+        }
+        return;
+    }
+#endif
+    for (std::size_t i = 0; i < n; ++i) out[i] = rotation_vector(in[i]);
+}
+
+/// out[i] = rotation_vector(in[i]) for i < n (rotation.hpp: rotation_vector(to_quat(r))),
+/// assuming rotations. float: to_quats' branch-free block, then rotation_vectors' (see there);
+/// the same accuracy against long double and against the scalar function. double, and CUDA
+/// device code: the scalar function in a loop. out must not overlap in; n == 0 does nothing.
+template <class T>
+XFORM_HD inline void rotation_vectors(const mat3<T>* in, vec3<T>* out, std::size_t n) noexcept {
+#if !defined(__CUDA_ARCH__)
+    if constexpr (std::is_same_v<T, float>) {
+        constexpr std::size_t B = detail::batch_quat_block;
+        for (std::size_t i = 0; i < n; i += B) {
+            const std::size_t m = n - i < B ? n - i : B;
+            quat<float> q[B];
+            detail::mat3_quat_block(in + i, q, m);
+            if (detail::log_quat_block(q, out + i, m))
+                for (std::size_t t = 0; t < m; ++t)
+                    if (!detail::log_fast_path(q[t])) out[i + t] = rotation_vector(q[t]);
+        }
+        return;
+    }
+#endif
+    for (std::size_t i = 0; i < n; ++i) out[i] = rotation_vector(in[i]);
+}
+
+// ---- non-temporal stores ----------------------------------------------------------------------
+
+/// How a batch kernel writes its output array. Pass `streaming` only for an output larger than
+/// the last-level cache that is not read again soon (it is written past the caches); the default
+/// overloads (no batch_store argument) are `normal`. Never chosen silently.
+enum class batch_store : unsigned char {
+    normal,     ///< ordinary stores: each output line is read for ownership and stays cached
+    streaming,  ///< x86 non-temporal stores (movntps / movntpd), then a store fence (sfence)
+};
+
+namespace detail {
+/// Elements per block of the streaming overloads: a block is computed into a local buffer (the
+/// ordinary vectorized kernel, so the same bits), then copied out with non-temporal stores.
+inline constexpr std::size_t batch_stream_block = 256;
+
+// kernel(in + i, buf, m) block by block into a local buffer, each block then streamed to out + i
+// (detail/simd.hpp's stream_copy), one fence after the last. In place (out == in) works: a block
+// is read whole before it is written.
+template <class Out, class In, class K>
+XFORM_INLINE void streamed(const In* in, Out* out, std::size_t n, K&& kernel) noexcept {
+#if XFORM_SIMD_X86 && !defined(__CUDA_ARCH__)
+    using T = typename Out::value_type;
+    constexpr std::size_t B = batch_stream_block;
+    alignas(16) unsigned char raw[B * sizeof(Out)];  // storage for B Outs (trivially copyable), not zeroed
+    Out* const buf = reinterpret_cast<Out*>(raw);
+    for (std::size_t i = 0; i < n; i += B) {
+        const std::size_t m = n - i < B ? n - i : B;
+        kernel(in + i, buf, m);
+        simd::stream_copy(reinterpret_cast<T*>(out + i), reinterpret_cast<const T*>(buf), m * (sizeof(Out) / sizeof(T)));
+    }
+    if (n != 0) simd::stream_fence();
+#else
+    kernel(in, out, n);
+#endif
+}
+} // namespace detail
+
+/// transform_points with a choice of stores: `batch_store::streaming` computes blocks of 256 points
+/// with the ordinary kernel and writes them with non-temporal stores (x86 SSE2 and later; the
+/// same bits as the normal overload). Where XFORM_SIMD_X86 is 0 (XFORM_NO_SIMD, aarch64, CUDA
+/// device code) `streaming` writes with ordinary stores. In place (out == in) allowed.
+template <class T>
+XFORM_HD inline void transform_points(const mat4<T>& m, const vec3<T>* in, vec3<T>* out, std::size_t n, batch_store store) noexcept {
+    if (store == batch_store::streaming)
+        detail::streamed(in, out, n, [&](const vec3<T>* a, vec3<T>* b, std::size_t k) { transform_points(m, a, b, k); });
+    else
+        transform_points(m, in, out, n);
+}
+/// transform_vectors with a choice of stores (see transform_points with batch_store).
+template <class T>
+XFORM_HD inline void transform_vectors(const mat4<T>& m, const vec3<T>* in, vec3<T>* out, std::size_t n, batch_store store) noexcept {
+    if (store == batch_store::streaming)
+        detail::streamed(in, out, n, [&](const vec3<T>* a, vec3<T>* b, std::size_t k) { transform_vectors(m, a, b, k); });
+    else
+        transform_vectors(m, in, out, n);
+}
+/// transform_vec4s with a choice of stores (see transform_points with batch_store).
+template <class T>
+XFORM_HD inline void transform_vec4s(const mat4<T>& m, const vec4<T>* in, vec4<T>* out, std::size_t n, batch_store store) noexcept {
+    if (store == batch_store::streaming)
+        detail::streamed(in, out, n, [&](const vec4<T>* a, vec4<T>* b, std::size_t k) { transform_vec4s(m, a, b, k); });
+    else
+        transform_vec4s(m, in, out, n);
+}
+/// rotate_vectors with a choice of stores (see transform_points with batch_store); q's matrix is
+/// formed once per block of 256 vectors (the same matrix each time).
+template <class T>
+XFORM_HD inline void rotate_vectors(const quat<T>& q, const vec3<T>* in, vec3<T>* out, std::size_t n, batch_store store) noexcept {
+    if (store == batch_store::streaming)
+        detail::streamed(in, out, n, [&](const vec3<T>* a, vec3<T>* b, std::size_t k) { rotate_vectors(q, a, b, k); });
+    else
+        rotate_vectors(q, in, out, n);
 }
 
 // ---- Euler angles and rotation vectors (sine and cosine batched) --------------------------------
@@ -568,6 +821,36 @@ template <class T>
     return true;
 }
 
+/// The batch_store overloads over spans (see transform_points with batch_store); false (nothing
+/// written) when out.size() < in.size().
+template <class T>
+[[nodiscard]] XFORM_HD inline bool transform_points(const mat4<T>& m, std::span<const vec3<type_identity_t<T>>> in,
+                                                    std::span<vec3<type_identity_t<T>>> out, batch_store store) noexcept {
+    if (out.size() < in.size()) return false;
+    transform_points(m, in.data(), out.data(), in.size(), store);
+    return true;
+}
+template <class T>
+[[nodiscard]] XFORM_HD inline bool transform_vectors(const mat4<T>& m, std::span<const vec3<type_identity_t<T>>> in,
+                                                     std::span<vec3<type_identity_t<T>>> out, batch_store store) noexcept {
+    if (out.size() < in.size()) return false;
+    transform_vectors(m, in.data(), out.data(), in.size(), store);
+    return true;
+}
+template <class T>
+[[nodiscard]] XFORM_HD inline bool transform_vec4s(const mat4<T>& m, std::span<const vec4<type_identity_t<T>>> in,
+                                                   std::span<vec4<type_identity_t<T>>> out, batch_store store) noexcept {
+    if (out.size() < in.size()) return false;
+    transform_vec4s(m, in.data(), out.data(), in.size(), store);
+    return true;
+}
+template <class T>
+[[nodiscard]] XFORM_HD inline bool rotate_vectors(const quat<T>& q, std::span<const vec3<type_identity_t<T>>> in,
+                                                  std::span<vec3<type_identity_t<T>>> out, batch_store store) noexcept {
+    if (out.size() < in.size()) return false;
+    rotate_vectors(q, in.data(), out.data(), in.size(), store);
+    return true;
+}
 /// to_mat3s over spans (T from out); false (nothing written) when out.size() < in.size().
 template <class T>
 [[nodiscard]] XFORM_HD inline bool to_mat3s(std::span<const quat<type_identity_t<T>>> in, std::span<mat3<T>> out) noexcept {
@@ -621,6 +904,20 @@ template <class T>
     return true;
 }
 
+/// rotation_vectors over spans (T from out), of quaternions or of rotation matrices; false
+/// (nothing written) when out.size() < in.size().
+template <class T>
+[[nodiscard]] XFORM_HD inline bool rotation_vectors(std::span<const quat<type_identity_t<T>>> in, std::span<vec3<T>> out) noexcept {
+    if (out.size() < in.size()) return false;
+    rotation_vectors(in.data(), out.data(), in.size());
+    return true;
+}
+template <class T>
+[[nodiscard]] XFORM_HD inline bool rotation_vectors(std::span<const mat3<type_identity_t<T>>> in, std::span<vec3<T>> out) noexcept {
+    if (out.size() < in.size()) return false;
+    rotation_vectors(in.data(), out.data(), in.size());
+    return true;
+}
 /// quats_from_rotation_vectors over spans (T from out); false (nothing written) when
 /// out.size() < in.size().
 template <class T>

@@ -44,10 +44,10 @@ template <class T>
 
 
 namespace detail {
-// The non-reduced rotation matrix of q divided by n = |q|^2.
+// The non-reduced rotation matrix of q times s = 1 / |q|^2 (the batch kernels compute s for a
+// block of quaternions at once).
 template <class T>
-XFORM_HD XFORM_INLINE mat3<T> mat3_from_quat_scaled(const quat<T>& q, T n) noexcept {
-    const T s = T(1) / n;
+XFORM_HD XFORM_INLINE mat3<T> mat3_from_quat_times(const quat<T>& q, T s) noexcept {
     const T xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z, ww = q.w * q.w;
     const T xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
     const T wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
@@ -55,6 +55,11 @@ XFORM_HD XFORM_INLINE mat3<T> mat3_from_quat_scaled(const quat<T>& q, T n) noexc
     return {{((ww + xx) - (yy + zz)) * s, (xy + wz) * s2, (xz - wy) * s2},
             {(xy - wz) * s2, ((ww + yy) - (xx + zz)) * s, (yz + wx) * s2},
             {(xz + wy) * s2, (yz - wx) * s2, ((ww + zz) - (xx + yy)) * s}};
+}
+// The non-reduced rotation matrix of q divided by n = |q|^2.
+template <class T>
+XFORM_HD XFORM_INLINE mat3<T> mat3_from_quat_scaled(const quat<T>& q, T n) noexcept {
+    return mat3_from_quat_times(q, T(1) / n);
 }
 template <class T>
 XFORM_HD XFORM_COLD mat3<T> mat3_from_quat_rescaled(const quat<T>& q0) noexcept {

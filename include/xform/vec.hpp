@@ -306,8 +306,11 @@ namespace detail {
 // True when a squared norm d can be used directly: neither underflowed nor overflowed.
 template <class T>
 XFORM_HD constexpr bool sq_norm_safe(T d) noexcept {
-    return d >= detail::limits<T>::min() * T(1) / detail::limits<T>::epsilon() &&
-           d <= detail::limits<T>::max() * detail::limits<T>::epsilon();
+    // `&` of the two tests, not `&&`: no branch, so the batch loops that test it vectorize (GCC
+    // sees `&&` as control flow).
+    constexpr T lo = detail::limits<T>::min() * T(1) / detail::limits<T>::epsilon();
+    constexpr T hi = detail::limits<T>::max() * detail::limits<T>::epsilon();
+    return static_cast<bool>(static_cast<int>(d >= lo) & static_cast<int>(d <= hi));
 }
 } // namespace detail
 

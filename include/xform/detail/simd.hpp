@@ -7,6 +7,9 @@
 #ifndef XFORM_DETAIL_SIMD_HPP
 #define XFORM_DETAIL_SIMD_HPP
 
+#include <cstddef>
+#include <cstdint>
+
 #include "../config.hpp"
 
 #if XFORM_SIMD_X86
@@ -32,6 +35,37 @@ XFORM_INLINE __m128 madd(__m128 a, __m128 b, __m128 c) noexcept {
 
 /// Flips the sign of the lanes whose mask lane is -0.0f (exactly, as scalar negation does).
 XFORM_INLINE __m128 flip_sign(__m128 v, __m128 mask) noexcept { return _mm_xor_ps(v, mask); }
+
+/// Copies count floats (or doubles) from src to dst: non-temporal stores (movntps, movntpd) for
+/// the 16-byte aligned middle of dst, ordinary stores for the unaligned head (at most 3 floats or
+/// 1 double, as dst is aligned to its element) and the tail. The values are copied exactly. Call
+/// stream_fence() after the last streamed store, before the output is handed to anyone.
+XFORM_INLINE void stream_copy(float* dst, const float* src, std::size_t count) noexcept {
+    std::size_t i = 0;
+    for (; i < count && (reinterpret_cast<std::uintptr_t>(dst + i) & 15u) != 0; ++i) dst[i] = src[i];
+    for (; i + 16 <= count; i += 16) {
+        _mm_stream_ps(dst + i, _mm_loadu_ps(src + i));
+        _mm_stream_ps(dst + i + 4, _mm_loadu_ps(src + i + 4));
+        _mm_stream_ps(dst + i + 8, _mm_loadu_ps(src + i + 8));
+        _mm_stream_ps(dst + i + 12, _mm_loadu_ps(src + i + 12));
+    }
+    for (; i + 4 <= count; i += 4) _mm_stream_ps(dst + i, _mm_loadu_ps(src + i));
+    for (; i < count; ++i) dst[i] = src[i];
+}
+XFORM_INLINE void stream_copy(double* dst, const double* src, std::size_t count) noexcept {
+    std::size_t i = 0;
+    for (; i < count && (reinterpret_cast<std::uintptr_t>(dst + i) & 15u) != 0; ++i) dst[i] = src[i];
+    for (; i + 8 <= count; i += 8) {
+        _mm_stream_pd(dst + i, _mm_loadu_pd(src + i));
+        _mm_stream_pd(dst + i + 2, _mm_loadu_pd(src + i + 2));
+        _mm_stream_pd(dst + i + 4, _mm_loadu_pd(src + i + 4));
+        _mm_stream_pd(dst + i + 6, _mm_loadu_pd(src + i + 6));
+    }
+    for (; i + 2 <= count; i += 2) _mm_stream_pd(dst + i, _mm_loadu_pd(src + i));
+    for (; i < count; ++i) dst[i] = src[i];
+}
+/// Orders the streamed (weakly ordered) stores before every later store (sfence).
+XFORM_INLINE void stream_fence() noexcept { _mm_sfence(); }
 
 
 } // namespace simd
