@@ -20,7 +20,7 @@
 //   exp_quats             quats_from_rotation_vectors(in, out)   out[i] = angleAxis(|r|, r / |r|)
 //   exp_mat3s             mat3s_from_rotation_vectors(in, out)   out[i] = mat3_cast(angleAxis(|r|, r / |r|))
 //   log_quats             rotation_vectors(quats, out)           out[i] = axis(q) * angle(q)
-//   log_mat3s             rotation_vectors(mats, out)            q = quat_cast(R); out[i] = axis(q) * angle(q)
+//   log_mat3s             rotation_vectors(mats, out)            q = quat_cast(R), w >= 0; out[i] = axis(q) * angle(q)
 //   (the last six float only: xform's double overloads are the scalar functions in a loop)
 //
 // Sizes. `_1k`: 1024 elements per call, L1-resident, in the harness's scheme (bench_common.hpp):
@@ -440,7 +440,8 @@ void register_batch() {
     add_xform_only(ops::batch_copy_rw_16m::name, name, [](benchmark::State& st) {
         run_batch_copy<ops::batch_copy_rw_16m>(st, kLarge);
     })->Iterations(fixed_passes(kLargePasses));
-    // The same inputs as the two above, the outputs written with non-temporal stores.
+    // The inputs of batch_transform_points_16m / _8m_d (their stream), the outputs written with
+    // non-temporal stores.
     add_xform_only(ops::batch_transform_points_stream_16m::name, name, [](benchmark::State& st) {
         run_batch_large<ops::batch_transform_points_stream_16m, float>(st, "batch_transform_points_16m", kLarge);
     })->Iterations(fixed_passes(kLargePasses));

@@ -1,8 +1,10 @@
 // The exhaustive sweep of the vectorized first-quadrant float arc tangent
 // (include/xform/detail/atan2.hpp): atan2_q1_kernel(t, 1) and atan2_q1_kernel(1, t) for every
 // float t in [0, 1] (2.13e9 evaluations, about a minute of CPU at -O2), against atan2l of the
-// same floats (long double), at most 2 ulp. Labelled `sweep` (excluded from the default ctest
-// run); tests/test_batch_trig.cpp runs a strided version and random pairs.
+// same floats (long double), at most 2 ulp. With den = 1 the division num / den of the
+// unreduced branch is exact here: tests/test_batch_trig.cpp's random pairs (and its strided
+// version of this sweep) cover the division's rounding. Labelled `sweep` (excluded from the
+// default ctest run).
 #include <cmath>
 #include <cstdint>
 #include <cstdio>

@@ -568,21 +568,28 @@ TYPED_TEST(Batch, ToMat3sRareElementsInAnyBlockPositionEqualToMat3) {
     xt::rng r(21);
     constexpr T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
     const T tiny = std::numeric_limits<T>::min(), huge = std::numeric_limits<T>::max() / 4;
+    // |q|^2 just below the smallest squared norm used directly (min / eps) and just above the
+    // largest (max eps), for this T: sqrt(min / eps) / 2 and 2 sqrt(max eps).
+    const T below = std::sqrt(std::numeric_limits<T>::min() / std::numeric_limits<T>::epsilon()) / 2;
+    const T above = 2 * std::sqrt(std::numeric_limits<T>::max() * std::numeric_limits<T>::epsilon());
     const std::vector<xform::quat<T>> rare = {
-        xform::quat<T>::from_xyzw(0, 0, 0, 0),         xform::quat<T>::from_xyzw(tiny, -tiny, 0, tiny * 3),
+        xform::quat<T>::from_xyzw(0, 0, 0, 0),           xform::quat<T>::from_xyzw(tiny, -tiny, 0, tiny * 3),
         xform::quat<T>::from_xyzw(huge, huge, 0, -huge), xform::quat<T>::from_xyzw(0, inf, 0, 1),
-        xform::quat<T>::from_xyzw(0, 0, nan, 1),       xform::quat<T>::from_xyzw(T(1e-25), 0, 0, T(2e-25))};
+        xform::quat<T>::from_xyzw(0, 0, nan, 1),         xform::quat<T>::from_xyzw(below, 0, 0, below),
+        xform::quat<T>::from_xyzw(0, above, 0, -above)};
     const std::size_t n = 200;  // three full blocks and a tail of 8
     for (const std::size_t at : {std::size_t{0}, std::size_t{63}, std::size_t{64}, std::size_t{130}, std::size_t{199}}) {
         for (const auto& bad : rare) {
             std::vector<xform::quat<T>> in;
             for (std::size_t i = 0; i < n; ++i) in.push_back(xt::from_ld<T>(r.unit_quat()));
             in[at] = bad;
+            in[(at + 1) % n] = rare[0];  // a second rare element in the same or the next block
+            in[(at + 2) % n] = in[(at + 2) % n] * T(1.75);  // non-unit on the block path
             std::vector<xform::mat3<T>> out(n);
             xform::to_mat3s(in.data(), out.data(), n);
             for (std::size_t i = 0; i < n; ++i) {
                 const xform::mat3<T> e = xform::to_mat3(in[i]);
-                if (i == at) {
+                if (i == at || i == (at + 1) % n) {
                     // The rescaled path, called from both sides the same way: the same bits.
                     EXPECT_TRUE(same_bits(out[i], e) || (all_nan(out[i]) && all_nan(e))) << "rare element " << i;
                 } else {
@@ -633,7 +640,8 @@ TYPED_TEST(Batch, ToQuatsBitwiseEqualToQuatOnEveryPivotAndEdge) {
 // ---- batch_store::streaming ---------------------------------------------------------------------
 
 /// The streaming overloads compute each block with the ordinary kernel and only store it
-/// differently: equal to the default overloads (bitwise, up to the kernels' own FMA freedom),
+/// differently: equal to the default overloads (bitwise without FMA; with it, within the
+/// contraction bound, as the kernel is compiled at another call site),
 /// for every count around the 256-element block and every alignment of the output (offsets of
 /// 0 to 3 elements, so the 16-byte aligned middle starts anywhere), in place too, and with the
 /// elements before and after the output range untouched.

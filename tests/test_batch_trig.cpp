@@ -577,7 +577,8 @@ ld atan_ulp(float got, ld ref) {
 
 TEST(BatchLog, Atan2KernelWithin2Ulp) {
     // Every kAtanStride-th float ratio t in [0, 1] as (t, 1) and (1, t): both octants, both
-    // reductions and the switch between them at t = 1/2; then pairs spread over 2^-60 .. 2^60.
+    // reductions and the switch between them at t = 1/2 (with den = 1 the division num / den is
+    // exact: the random pairs below, over 2^-60 .. 2^60, are what exercise its rounding).
     ld worst = 0;
     float wy = 0, wx = 0;
     const auto check = [&](float y, float x) {
@@ -593,6 +594,9 @@ TEST(BatchLog, Atan2KernelWithin2Ulp) {
     for (const float t : {0.5f, std::nextafter(0.5f, 0.0f), std::nextafter(0.5f, 1.0f), 1.0f, std::nextafter(1.0f, 0.0f),
                           0.414213562f, 1e-30f, 1e-45f, 3e38f})
         check(t, 1.0f), check(1.0f, t);
+    // subnormal denominators: den / 2 would round (the reduction test doubles num instead)
+    const float dmin = std::numeric_limits<float>::denorm_min();
+    check(0.0f, dmin), check(dmin, 0.0f), check(dmin, 3 * dmin), check(3 * dmin, dmin), check(2 * dmin, 3 * dmin);
     xt::rng r(31);
     for (int i = 0; i < kAtanRandom; ++i)
         check(static_cast<float>(std::exp2(r.uniform(-60, 60))), static_cast<float>(std::exp2(r.uniform(-60, 60))));
@@ -624,10 +628,11 @@ ld log_err(const std::array<ld, 3>& a, const std::array<ld, 3>& b, ld theta) {
 
 // Analysis of the bound against long double, relative to theta: the arc tangent 2 ulp of
 // theta/2 (at most 2 eps relative), |v| by sqrt of the rounded dot (0.75 + 0.5 eps), theta / n
-// and the product v k (0.5 + 0.5 eps): 4.25; asserted 5. Against the scalar function, which
-// differs only in the arc tangent (std::atan2: within 1 ulp on glibc) and the FMA contraction of
-// the dot: 3 + 0.75, asserted 4.
-constexpr ld kLogVsRef = 5, kLogVsScalar = 4;
+// and the product v k (0.5 + 0.5 eps): 4.25; asserted 5. Against the scalar function: the two arc
+// tangents (2 ulp and glibc's atan2f, within 1), then theta / n and v k rounded independently on
+// each side once the thetas differ (1 eps per side), and the dot's contraction, which may differ
+// between the two call sites (1): 6, asserted.
+constexpr ld kLogVsRef = 5, kLogVsScalar = 6;
 
 TEST(BatchLog, RandomQuaternionsAndMatrices) {
     xt::rng r(32);
@@ -681,7 +686,10 @@ TEST(BatchLog, EdgeQuaternionsAreTheScalarFunction) {
         quat<float>::from_xyzw(1, 0, 0, 0),       quat<float>::from_xyzw(-1, 0, 0, -0.0f), quat<float>::from_xyzw(0, -1, 1, 0),
         quat<float>::from_xyzw(1e-30f, 0, 0, 1),  quat<float>::from_xyzw(tiny, tiny, 0, 1), quat<float>::from_xyzw(big, big, 0, 0),
         quat<float>::from_xyzw(1e30f, 0, 0, 1e30f), quat<float>::from_xyzw(nan, 0, 0, 1),   quat<float>::from_xyzw(0, 0, 0, nan),
-        quat<float>::from_xyzw(inf, 0, 0, 1),     quat<float>::from_xyzw(1, 0, 0, inf),    quat<float>::from_xyzw(1, 2, 3, -inf)};
+        quat<float>::from_xyzw(inf, 0, 0, 1),     quat<float>::from_xyzw(1, 0, 0, inf),    quat<float>::from_xyzw(1, 2, 3, -inf),
+        // around the fast path's edges (|v|^2 at min / eps, |q|^2 at max eps, a subnormal w)
+        quat<float>::from_xyzw(0x1p-51f, 0, 0, 1), quat<float>::from_xyzw(0x1p-52f, 0, 0, 1), quat<float>::from_xyzw(1, 0, 0, 1e-45f),
+        quat<float>::from_xyzw(0x1p-51f, 0, 0, 0x1p52f), quat<float>::from_xyzw(0, 0x1p52f, 0, 0x1p52f)};
     xt::rng r(33);
     for (const std::size_t at : {std::size_t{0}, std::size_t{63}, std::size_t{64}, std::size_t{99}}) {
         for (const quat<float>& bad : rare) {
@@ -691,7 +699,9 @@ TEST(BatchLog, EdgeQuaternionsAreTheScalarFunction) {
             std::vector<vec3<float>> out(in.size());
             xform::rotation_vectors(in.data(), out.data(), in.size());
             const vec3<float> e = xform::rotation_vector(bad);
-            EXPECT_TRUE(std::memcmp(&out[at], &e, sizeof e) == 0 || (std::isnan(out[at].x) && std::isnan(e.x)))
+            const bool all_nan = std::isnan(out[at].x) && std::isnan(out[at].y) && std::isnan(out[at].z) && std::isnan(e.x) &&
+                                 std::isnan(e.y) && std::isnan(e.z);
+            EXPECT_TRUE(std::memcmp(&out[at], &e, sizeof e) == 0 || all_nan)
                 << "element " << at << ": " << out[at].x << " " << out[at].y << " " << out[at].z << " vs " << e.x << " " << e.y << " "
                 << e.z;
             for (std::size_t i = 0; i < in.size(); ++i) {

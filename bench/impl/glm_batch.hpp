@@ -15,7 +15,7 @@
 //   exp_quats             t = length(r); out[i] = angleAxis(t, r / t)    (as rotvec_to_quat)
 //   exp_mat3s             mat3_cast(angleAxis(t, r / t))
 //   log_quats             axis(q) * angle(q)                          (as quat_to_rotvec)
-//   log_mat3s             q = quat_cast(R); axis(q) * angle(q)        (as mat3_to_rotvec)
+//   log_mat3s             q = quat_cast(R), folded to w >= 0; axis(q) * angle(q)
 #ifndef XFORM_BENCH_IMPL_GLM_BATCH_HPP
 #define XFORM_BENCH_IMPL_GLM_BATCH_HPP
 
@@ -106,7 +106,10 @@ struct batch : convert<T> {
     }
     XFORM_BENCH_INLINE static void log_mat3s(const Mat3* in, Vec3* out, std::size_t n) noexcept {
         for (std::size_t i = 0; i < n; ++i) {
-            const Quat q = glm::quat_cast(in[i]);
+            // quat_cast makes its largest component positive, not w: folded to w >= 0 first,
+            // where GLM's angle is right (as log_quats' inputs)
+            Quat q = glm::quat_cast(in[i]);
+            if (q.w < T(0)) q = -q;
             out[i] = glm::axis(q) * glm::angle(q);
         }
     }

@@ -241,7 +241,7 @@ XFORM_VECTORIZE inline void mat3_quat_block(const mat3<T>* in, quat<T>* out, std
     for (std::size_t t = 0; t < n; ++t) {
         const T m00 = r[0][t], m11 = r[4][t], m22 = r[8][t];
         const T tr = m00 + m11 + m22;
-        const bool pw = tr >= m00 && tr >= m11 && tr >= m22;  // NaN: no test holds, the z pivot
+        const bool pw = tr >= m00 && tr >= m11 && tr >= m22;  // NaN: the tests as to_quat's branches
         const bool px = !pw && m00 >= m11 && m00 >= m22;
         const bool py = !pw && !px && m11 >= m22;
         rad[t] = pw ? T(1) + tr : (px ? (T(1) + m00) - (m11 + m22) : (py ? (T(1) + m11) - (m00 + m22) : (T(1) + m22) - (m00 + m11)));
@@ -335,10 +335,10 @@ XFORM_VECTORIZE inline bool log_quat_block(const quat<float>* in, vec3<float>* o
 
 /// out[i] = rotation_vector(in[i]) for i < n (rotation.hpp, the log map: the rotation vector of
 /// the rotation q, angle in [0, pi], q and -q alike, any scale). float: theta = 2 atan2(|v|, |w|)
-/// by a vectorized polynomial arc tangent (detail/atan2.hpp, at most 1.5 ulp measured) instead of
-/// std::atan2, in blocks of detail::batch_quat_block. Accuracy (tests/test_batch_trig.cpp):
-/// within 3 eps (measured 1.6) of the long double rotation vector for unit q, per component in
-/// eps of the angle, and within 3 eps (measured 1.5) of the scalar function. An element off the
+/// by a vectorized polynomial arc tangent (detail/atan2.hpp, at most 1.71 ulp measured) instead of
+/// std::atan2, in blocks of detail::batch_quat_block. Accuracy (tests/test_batch_trig.cpp, per
+/// component in eps of the angle): within 5 eps (measured 1.15) of the long double log and within
+/// 6 eps (measured 1.8) of the scalar function, bounds derived from the roundings. An element off the
 /// fast path (w == 0, a squared norm that under- or overflows: zero, tiny, huge, NaN, infinite)
 /// is computed by the scalar function itself, so the edges are its edges (the identity gives 0,
 /// NaN gives NaN). double, and CUDA device code: the scalar function in a loop. out must not
@@ -361,8 +361,8 @@ XFORM_HD inline void rotation_vectors(const quat<T>* in, vec3<T>* out, std::size
 }
 
 /// out[i] = rotation_vector(in[i]) for i < n (rotation.hpp: rotation_vector(to_quat(r))),
-/// assuming rotations. float: to_quats' branch-free block, then rotation_vectors' (see there);
-/// the same accuracy against long double and against the scalar function. double, and CUDA
+/// assuming rotations. float: to_quats' branch-free block (bitwise to_quat), then
+/// rotation_vectors' (see there), so within the same 6 eps of the scalar function. double, and CUDA
 /// device code: the scalar function in a loop. out must not overlap in; n == 0 does nothing.
 template <class T>
 XFORM_HD inline void rotation_vectors(const mat3<T>* in, vec3<T>* out, std::size_t n) noexcept {
@@ -401,8 +401,12 @@ inline constexpr std::size_t batch_stream_block = 256;
 // kernel(in + i, buf, m) block by block into a local buffer, each block then streamed to out + i
 // (detail/simd.hpp's stream_copy), one fence after the last. In place (out == in) works: a block
 // is read whole before it is written.
+// The block buffer holds Out objects created in unsigned char storage (Out is trivially copyable
+// with a trivial destructor: implicit object creation, C++20's P0593, a defect report that GCC and
+// Clang honour in every mode), and each block is copied as its flat array of T, as vec3 and vec4
+// are laid out (the same assumption as data() in vec.hpp).
 template <class Out, class In, class K>
-XFORM_INLINE void streamed(const In* in, Out* out, std::size_t n, K&& kernel) noexcept {
+XFORM_HD XFORM_INLINE void streamed(const In* in, Out* out, std::size_t n, K&& kernel) noexcept {
 #if XFORM_SIMD_X86 && !defined(__CUDA_ARCH__)
     using T = typename Out::value_type;
     constexpr std::size_t B = batch_stream_block;
@@ -422,7 +426,8 @@ XFORM_INLINE void streamed(const In* in, Out* out, std::size_t n, K&& kernel) no
 
 /// transform_points with a choice of stores: `batch_store::streaming` computes blocks of 256 points
 /// with the ordinary kernel and writes them with non-temporal stores (x86 SSE2 and later; the
-/// same bits as the normal overload). Where XFORM_SIMD_X86 is 0 (XFORM_NO_SIMD, aarch64, CUDA
+/// same values as the normal overload: bitwise where the compiler cannot fuse multiply-adds,
+/// within FMA contraction where it can, as the kernel is then compiled at another call site). Where XFORM_SIMD_X86 is 0 (XFORM_NO_SIMD, aarch64, CUDA
 /// device code) `streaming` writes with ordinary stores. In place (out == in) allowed.
 template <class T>
 XFORM_HD inline void transform_points(const mat4<T>& m, const vec3<T>* in, vec3<T>* out, std::size_t n, batch_store store) noexcept {

@@ -48,7 +48,14 @@ __device__ T exercise(T a, T b, T c) {
     vec3<T> pts[2] = {v, -v};
     transform_points(m, pts, pts, 2);  // the batch kernels run per thread too
     rotate_vectors(q, pts, pts, 2);
-    s += pts[0].x + pts[1].y;
+    transform_points(m, pts, pts, 2, batch_store::streaming);  // ordinary stores on the device
+    quat<T> qs[2] = {q, q};
+    mat3<T> rs[2];
+    to_mat3s(qs, rs, 2);
+    to_quats(rs, qs, 2);
+    rotation_vectors(qs, pts, 2);
+    rotation_vectors(rs, pts, 2);
+    s += pts[0].x + pts[1].y + qs[1].w + rs[0][0].x;
     return s;
 }
 

@@ -48,7 +48,7 @@ XFORM_INLINE float atan2_q1_kernel(float y, float x) noexcept {
 
     const bool swap = y > x;
     const float num = swap ? x : y, den = swap ? y : x;
-    const bool big = num >= 0.5f * den;
+    const bool big = num + num >= den;  // num >= den / 2, exactly (doubling is exact; den / 2 of a subnormal is not)
     const float u = (big ? num - den : num) / (big ? num + den : den);
     const float z = u * u;
     const float p = u + u * z * (c1 + z * (c2 + z * (c3 + z * (c4 + z * (c5 + z * c6)))));
