@@ -281,6 +281,149 @@ TEST(Simd, ProductsOfEdgeInputsMatchTheScalarReference) {
 // The inverse kernel: the same forward-error bound as the scalar adjugate (test_inverse.cpp,
 // 4 cond_inf eps up to condition 1e3), and close to the scalar path (not bitwise: det is formed
 // as row 0 of m times column 0 of the adjugate, the scalar path by Laplace expansion).
+// The quaternion product kernel (Clang only: XFORM_SIMD_QUAT_PRODUCT): bitwise the scalar
+// Hamilton product, because Clang contracts the kernel's `p * q + r` as it contracts the scalar
+// expression, on random quaternions (unit and of norms up to 1e3) and on every component in turn
+// NaN, +-inf, +-0 and subnormal; within 2 eps of sum |a_i b_j| of the long double product.
+TEST(Simd, QuatProductIsBitwiseTheScalarProduct) {
+#if XFORM_SIMD_QUAT_PRODUCT
+    SCOPED_TRACE(xt::seed_trace());
+    xt::rng r(9);
+    using q4 = xform::quat<float>;
+    const auto random_q = [&](ld lo, ld hi) {
+        return q4::from_xyzw(static_cast<float>(r.uniform(lo, hi)), static_cast<float>(r.uniform(lo, hi)),
+                             static_cast<float>(r.uniform(lo, hi)), static_cast<float>(r.uniform(lo, hi)));
+    };
+    ld worst = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const ld k = i % 4 == 0 ? 1000 : 1;
+        const q4 a = random_q(-k, k), b = random_q(-k, k);
+        const q4 s = xform::detail::mul_simd(a, b), ref = xform::detail::mul_scalar(a, b);
+        ASSERT_TRUE(std::memcmp(&s, &ref, sizeof s) == 0) << i;
+        const auto L = [](float v) { return static_cast<ld>(v); };
+        const ld ax = L(a.x), ay = L(a.y), az = L(a.z), aw = L(a.w), bx = L(b.x), by = L(b.y), bz = L(b.z), bw = L(b.w);
+        const ld exact[4] = {aw * bx + ax * bw + ay * bz - az * by, aw * by - ax * bz + ay * bw + az * bx,
+                             aw * bz + ax * by - ay * bx + az * bw, aw * bw - ax * bx - ay * by - az * bz};
+        const ld mag[4] = {std::fabs(aw * bx) + std::fabs(ax * bw) + std::fabs(ay * bz) + std::fabs(az * by),
+                           std::fabs(aw * by) + std::fabs(ax * bz) + std::fabs(ay * bw) + std::fabs(az * bx),
+                           std::fabs(aw * bz) + std::fabs(ax * by) + std::fabs(ay * bx) + std::fabs(az * bw),
+                           std::fabs(aw * bw) + std::fabs(ax * bx) + std::fabs(ay * by) + std::fabs(az * bz)};
+        const float got[4] = {s.x, s.y, s.z, s.w};
+        for (int c = 0; c < 4; ++c) worst = std::fmax(worst, std::fabs(exact[c] - static_cast<ld>(got[c])) / (mag[c] * xt::eps<float>()));
+    }
+    const float specials[] = {kNan, kInf, -kInf, 0.0f, -0.0f, kSub, -kSub};
+    for (const float sp : specials)
+        for (int c = 0; c < 8; ++c) {
+            q4 a = random_q(-1, 1), b = random_q(-1, 1);
+            float* f = c < 4 ? &a.x : &b.x;
+            f[c % 4] = sp;
+            const q4 s = xform::detail::mul_simd(a, b), ref = xform::detail::mul_scalar(a, b);
+            const float gs[4] = {s.x, s.y, s.z, s.w}, gr[4] = {ref.x, ref.y, ref.z, ref.w};
+            for (int k = 0; k < 4; ++k)
+                EXPECT_TRUE((std::isnan(gs[k]) && std::isnan(gr[k])) || std::memcmp(&gs[k], &gr[k], sizeof(float)) == 0)
+                    << "special " << sp << " at " << c << ", component " << k << ": " << gs[k] << " vs " << gr[k];
+        }
+    const q4 a = random_q(-1, 1), b = random_q(-1, 1);
+    const q4 p = a * b, ps = xform::detail::mul_simd(a, b);
+    EXPECT_TRUE(std::memcmp(&p, &ps, sizeof p) == 0) << "operator* takes the kernel";
+    std::printf("[measured] simd quat * quat: bitwise the scalar path on 20000 random pairs; worst %.3Lf eps of sum |a b|\n", worst);
+    EXPECT_LE(worst, 2.0L);
+#else
+    GTEST_SKIP() << "no quaternion product kernel with this compiler and target (XFORM_SIMD_QUAT_PRODUCT is 0)";
+#endif
+}
+
+// The quaternion rotation kernel (Clang only: XFORM_SIMD_QUAT_ROTATE): bitwise the scalar
+// rotate on random unit and non-unit quaternions and vectors, and with every component of q or v
+// in turn NaN, +-inf, +-0 and subnormal; the unit-quaternion result within 4 eps of |v| of the
+// long double rotation (the bound of test_quat's rotate).
+TEST(Simd, QuatRotateIsBitwiseTheScalarRotate) {
+#if XFORM_SIMD_QUAT_ROTATE
+    SCOPED_TRACE(xt::seed_trace());
+    xt::rng r(10);
+    using q4 = xform::quat<float>;
+    using v3 = xform::vec3<float>;
+    const auto rv = [&](ld k) {
+        return v3(static_cast<float>(r.uniform(-k, k)), static_cast<float>(r.uniform(-k, k)), static_cast<float>(r.uniform(-k, k)));
+    };
+    ld worst = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const q4 q = i % 3 == 0 ? q4(rv(2), static_cast<float>(r.uniform(-2, 2))) : xt::from_ld<float>(r.unit_quat());
+        const v3 v = rv(i % 4 == 0 ? 1000 : 1);
+        const v3 s = xform::detail::rotate_simd(q, v), ref = xform::detail::rotate_scalar(q, v);
+        ASSERT_TRUE(std::memcmp(&s, &ref, sizeof s) == 0) << i;
+        if (i % 3 != 0) {
+            const xt::lquat lq = xt::to_ld(q);
+            const xt::lquat lv{static_cast<ld>(v.x), static_cast<ld>(v.y), static_cast<ld>(v.z), 0};
+            const xt::lquat e = lq * lv * xt::lquat{-lq.x, -lq.y, -lq.z, lq.w};
+            const ld n = std::sqrt(lv.x * lv.x + lv.y * lv.y + lv.z * lv.z);
+            const ld err = std::fmax(std::fabs(e.x - static_cast<ld>(s.x)), std::fmax(std::fabs(e.y - static_cast<ld>(s.y)), std::fabs(e.z - static_cast<ld>(s.z))));
+            worst = std::fmax(worst, err / (n * xt::eps<float>()));
+        }
+    }
+    const float specials[] = {kNan, kInf, -kInf, 0.0f, -0.0f, kSub, -kSub};
+    for (const float sp : specials)
+        for (int c = 0; c < 7; ++c) {
+            q4 q = xt::from_ld<float>(r.unit_quat());
+            v3 v = rv(1);
+            if (c < 4) (&q.x)[c] = sp;
+            else (&v.x)[c - 4] = sp;
+            const v3 s = xform::detail::rotate_simd(q, v), ref = xform::detail::rotate_scalar(q, v);
+            const float gs[3] = {s.x, s.y, s.z}, gr[3] = {ref.x, ref.y, ref.z};
+            for (int k = 0; k < 3; ++k)
+                EXPECT_TRUE((std::isnan(gs[k]) && std::isnan(gr[k])) || std::memcmp(&gs[k], &gr[k], sizeof(float)) == 0)
+                    << "special " << sp << " at " << c << ", component " << k << ": " << gs[k] << " vs " << gr[k];
+        }
+    const q4 q = xt::from_ld<float>(r.unit_quat());
+    const v3 v = rv(1), p = xform::rotate(q, v), ps = xform::detail::rotate_simd(q, v);
+    EXPECT_TRUE(std::memcmp(&p, &ps, sizeof p) == 0) << "rotate takes the kernel";
+    std::printf("[measured] simd rotate(quat, vec3): bitwise the scalar path on 20000 random pairs; worst %.3Lf eps of |v| (unit q)\n", worst);
+    EXPECT_LE(worst, 4.0L);
+#else
+    GTEST_SKIP() << "no quaternion rotation kernel with this compiler and target (XFORM_SIMD_QUAT_ROTATE is 0)";
+#endif
+}
+
+// The rigid-inverse kernel: R^T copied exactly (bitwise, whatever the entries: NaN, infinities,
+// signed zeros) with a 0 last row, -(R^T t) equal to the scalar path up to FMA contraction
+// (bitwise where the target cannot fuse), the corner 1, on random rigid transforms and on
+// arbitrary matrices with every entry in turn special.
+TEST(Simd, RigidInverseMatchesTheScalarPath) {
+    SCOPED_TRACE(xt::seed_trace());
+    xt::rng r(11);
+    int differing = 0;
+    const auto check = [&](const m4& m) {
+        const m4 s = xform::detail::rigid_inverse_simd(m), ref = xform::detail::rigid_inverse_scalar(m);
+        for (int c = 0; c < 3; ++c) {
+            ASSERT_TRUE(same_bits(s[c].data(), ref[c].data(), 4)) << "column " << c;
+        }
+        v4 scale;
+        for (int k = 0; k < 3; ++k)
+            scale[k] = static_cast<float>(std::fabs(static_cast<ld>(m[k].x) * static_cast<ld>(m[3].x)) +
+                                          std::fabs(static_cast<ld>(m[k].y) * static_cast<ld>(m[3].y)) +
+                                          std::fabs(static_cast<ld>(m[k].z) * static_cast<ld>(m[3].z)));
+        scale[3] = 0;
+        EXPECT_TRUE(edge_match(s[3].data(), ref[3].data(), scale.data(), 4, 2));
+        differing += same_bits(s[3].data(), ref[3].data(), 4) ? 0 : 1;
+    };
+    for (int i = 0; i < 20000; ++i) {
+        const xt::lquat q = r.unit_quat();
+        m4 m = xform::mat4<float>(xform::to_mat3(xt::from_ld<float>(q)));
+        m[3] = v4(static_cast<float>(r.uniform(-100, 100)), static_cast<float>(r.uniform(-100, 100)),
+                  static_cast<float>(r.uniform(-100, 100)), 1.0f);
+        check(m);
+        if (i % 4 == 0) check(random_m4(r));  // not rigid: still the same formula
+    }
+    for_each_edge_matrix(r, check);
+    const m4 m = random_m4(r), p = xform::rigid_inverse(m), ps = xform::detail::rigid_inverse_simd(m);
+    EXPECT_TRUE(same_bits(p.data(), ps.data(), 16)) << "rigid_inverse takes the kernel";
+    std::printf("[measured] simd rigid inverse (%s): translation differs from the scalar path in %d of the cases\n",
+                xform::simd_level_name, differing);
+    if (!xt::kMayFuse) {
+        EXPECT_EQ(differing, 0);
+    }
+}
+
 TEST(Simd, Mat4InverseWithinConditionTimesEps) {
     SCOPED_TRACE(xt::seed_trace());
     xt::rng r(5);

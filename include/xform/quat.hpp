@@ -8,6 +8,8 @@
 #ifndef XFORM_QUAT_HPP
 #define XFORM_QUAT_HPP
 
+#include <type_traits>
+
 #include "vec.hpp"
 
 XFORM_NAMESPACE_BEGIN
@@ -74,14 +76,63 @@ template <class T>
 
 // ---- algebra ----------------------------------------------------------------------------------
 
-/// Hamilton product: (a.w b.v + b.w a.v + a.v x b.v, a.w b.w - a.v . b.v); i*j = k.
-/// For unit quaternions `a * b` is the rotation that applies b first, then a.
+// Whether `quat<float> * quat<float>` runs the 128-bit kernel below: with Clang at the x86 SIMD
+// levels, which leaves the scalar product scalar (2.3 ns against GCC's packed 1.06 in the same
+// benchmark); GCC packs the scalar product itself.
+#if XFORM_SIMD_X86 && defined(__clang__)
+#define XFORM_SIMD_QUAT_PRODUCT 1
+#else
+#define XFORM_SIMD_QUAT_PRODUCT 0
+#endif
+
+namespace detail {
+/// The Hamilton product, scalar: the reference (always compiled).
 template <class T>
-[[nodiscard]] XFORM_HD XFORM_INLINE constexpr quat<T> operator*(const quat<T>& a, const quat<T>& b) noexcept {
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr quat<T> mul_scalar(const quat<T>& a, const quat<T>& b) noexcept {
     return quat<T>::from_xyzw(a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,  //
                               a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,  //
                               a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w,  //
                               a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z);
+}
+#if XFORM_SIMD_QUAT_PRODUCT
+/// The same product on one 128-bit vector (Clang's vector extensions, no intrinsics): a.x times
+/// b permuted (w, z, y, x) with the signs of the scalar terms, then a.w b, a.y and a.z times their
+/// permutations added in the scalar path's order. Clang contracts `p * q + r` within one
+/// expression, as it contracts the scalar form (the first product fused with the second as its
+/// addend, then each further product): bitwise the scalar path's result, fused or not.
+[[nodiscard]] XFORM_INLINE quat<float> mul_simd(const quat<float>& a, const quat<float>& b) noexcept {
+    using v4 = float __attribute__((vector_size(16)));
+    using v4u = unsigned __attribute__((vector_size(16)));
+    constexpr unsigned m = 0x80000000u;  // the sign bit: xor negates exactly
+    v4 av, bv;
+    static_assert(sizeof(quat<float>) == sizeof(v4), "quat<float> is four floats");
+    __builtin_memcpy(&av, &a, sizeof av);
+    __builtin_memcpy(&bv, &b, sizeof bv);
+    const v4 b1 = reinterpret_cast<v4>(reinterpret_cast<v4u>(__builtin_shufflevector(bv, bv, 3, 2, 1, 0)) ^ v4u{0, m, 0, m});
+    const v4 b2 = reinterpret_cast<v4>(reinterpret_cast<v4u>(__builtin_shufflevector(bv, bv, 2, 3, 0, 1)) ^ v4u{0, 0, m, m});
+    const v4 b3 = reinterpret_cast<v4>(reinterpret_cast<v4u>(__builtin_shufflevector(bv, bv, 1, 0, 3, 2)) ^ v4u{m, 0, 0, m});
+    const v4 ax = __builtin_shufflevector(av, av, 0, 0, 0, 0), ay = __builtin_shufflevector(av, av, 1, 1, 1, 1);
+    const v4 az = __builtin_shufflevector(av, av, 2, 2, 2, 2), aw = __builtin_shufflevector(av, av, 3, 3, 3, 3);
+    const v4 t = ax * b1;           // (x bw, -x bz, x by, -x bx)
+    v4 r = aw * bv + t;             // w b + that
+    r = ay * b2 + r;                // + (y bz, y bw, -y bx, -y by)
+    r = az * b3 + r;                // + (-z by, z bx, z bw, -z bz)
+    quat<float> q(uninit);
+    __builtin_memcpy(&q, &r, sizeof q);
+    return q;
+}
+#endif
+} // namespace detail
+
+/// Hamilton product: (a.w b.v + b.w a.v + a.v x b.v, a.w b.w - a.v . b.v); i*j = k.
+/// For unit quaternions `a * b` is the rotation that applies b first, then a.
+template <class T>
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr quat<T> operator*(const quat<T>& a, const quat<T>& b) noexcept {
+#if XFORM_SIMD_QUAT_PRODUCT
+    if constexpr (std::is_same_v<T, float>)
+        if (!XFORM_IS_CONSTANT_EVALUATED()) return detail::mul_simd(a, b);
+#endif
+    return detail::mul_scalar(a, b);
 }
 template <class T>
 XFORM_HD constexpr quat<T>& operator*=(quat<T>& a, const quat<T>& b) noexcept { return a = a * b; }
@@ -149,14 +200,56 @@ template <class T>
     return detail::inverse_rescaled(q);
 }
 
+// Whether `rotate(quat<float>, vec3<float>)` runs the 128-bit kernel below (x86 SIMD levels).
+#if XFORM_SIMD_X86 && defined(__clang__)
+#define XFORM_SIMD_QUAT_ROTATE 1
+#else
+#define XFORM_SIMD_QUAT_ROTATE 0
+#endif
+
+namespace detail {
+/// rotate(q, v), scalar: the reference (always compiled).
+template <class T>
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec3<T> rotate_scalar(const quat<T>& q, const vec3<T>& v) noexcept {
+    const vec3<T> u = q.vec();
+    const vec3<T> t = cross(u, v) * T(2);
+    return v + t * q.w + cross(u, t);
+}
+#if XFORM_SIMD_QUAT_ROTATE
+/// The same on 128-bit vectors (vector extensions, no intrinsics): each cross product as
+/// u.yzx v.zxy - u.zxy v.yzx in one expression (contracted as the scalar cross is), the other
+/// operations in statements of their own (the scalar path's separate operator calls, which Clang
+/// does not contract across): bitwise the scalar path under Clang, fused or not.
+[[nodiscard]] XFORM_INLINE vec3<float> rotate_simd(const quat<float>& q, const vec3<float>& v) noexcept {
+    using v4 = float __attribute__((vector_size(16)));
+    v4 u, p = {0.0f, 0.0f, 0.0f, 0.0f};
+    __builtin_memcpy(&u, &q, sizeof u);
+    __builtin_memcpy(&p, &v, sizeof v);  // 12 bytes: lane 3 stays 0
+    const v4 u_yzx = __builtin_shufflevector(u, u, 1, 2, 0, 3), u_zxy = __builtin_shufflevector(u, u, 2, 0, 1, 3);
+    const v4 w = __builtin_shufflevector(u, u, 3, 3, 3, 3);
+    const v4 c = u_yzx * __builtin_shufflevector(p, p, 2, 0, 1, 3) - u_zxy * __builtin_shufflevector(p, p, 1, 2, 0, 3);
+    const v4 t = c * 2.0f;
+    const v4 tw = t * w;
+    const v4 s = p + tw;
+    const v4 d = u_yzx * __builtin_shufflevector(t, t, 2, 0, 1, 3) - u_zxy * __builtin_shufflevector(t, t, 1, 2, 0, 3);
+    const v4 r = s + d;
+    vec3<float> out(uninit);
+    __builtin_memcpy(&out, &r, sizeof out);  // lanes 0-2
+    return out;
+}
+#endif
+} // namespace detail
+
 /// Rotates v by the unit quaternion q: q (v, 0) q*, computed as t = 2 q.v x v,
 /// v' = v + w t + q.v x t (15 multiplies). For non-unit q the result is not scaled by |q|^2
 /// as the sandwich would be, but is not a rotation either: normalize q first.
 template <class T>
 [[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec3<T> rotate(const quat<T>& q, const vec3<T>& v) noexcept {
-    const vec3<T> u = q.vec();
-    const vec3<T> t = cross(u, v) * T(2);
-    return v + t * q.w + cross(u, t);
+#if XFORM_SIMD_QUAT_ROTATE
+    if constexpr (std::is_same_v<T, float>)
+        if (!XFORM_IS_CONSTANT_EVALUATED()) return detail::rotate_simd(q, v);
+#endif
+    return detail::rotate_scalar(q, v);
 }
 /// The group action: `q * v` rotates v by the unit quaternion q (same as `rotate(q, v)`).
 template <class T>

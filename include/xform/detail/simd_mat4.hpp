@@ -132,6 +132,30 @@ XFORM_INLINE void mat4_inverse(const float* m, float* out) noexcept {
     _mm_storeu_ps(out + 12, _mm_mul_ps(c3, inv_det));
 }
 
+/// out = the rigid inverse of m, (R^T, -R^T t), as inverse.hpp's rigid_inverse: the 4x4 transpose
+/// of m's columns by unpacks and moves (R^T's columns with t's components in lane 3, cleared),
+/// then -(R^T t) as ((r0 tx + r1 ty) + r2 tz) negated, each product and sum its own operation as
+/// in the scalar path (mat3 * vec3 through vec3's operators), lane 3 set to 1.
+XFORM_INLINE void mat4_rigid_inverse(const float* m, float* out) noexcept {
+    const __m128 c0 = _mm_loadu_ps(m), c1 = _mm_loadu_ps(m + 4), c2 = _mm_loadu_ps(m + 8), c3 = _mm_loadu_ps(m + 12);
+    const __m128 t0 = _mm_unpacklo_ps(c0, c1), t1 = _mm_unpacklo_ps(c2, c3);  // (c0x c1x c0y c1y), (c2x c3x c2y c3y)
+    const __m128 t2 = _mm_unpackhi_ps(c0, c1), t3 = _mm_unpackhi_ps(c2, c3);  // (c0z c1z . .), (c2z c3z . .)
+    const __m128 xyz = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));          // lanes 0-2 kept, 3 cleared
+    const __m128 r0 = _mm_and_ps(_mm_movelh_ps(t0, t1), xyz);                   // (R00 R01 R02 0): row 0 of R
+    const __m128 r1 = _mm_and_ps(_mm_movehl_ps(t1, t0), xyz);                   // row 1
+    const __m128 r2 = _mm_and_ps(_mm_movelh_ps(t2, t3), xyz);                   // row 2
+    const __m128 p0 = _mm_mul_ps(r0, _mm_shuffle_ps(c3, c3, 0x00));
+    const __m128 p1 = _mm_mul_ps(r1, _mm_shuffle_ps(c3, c3, 0x55));
+    const __m128 p2 = _mm_mul_ps(r2, _mm_shuffle_ps(c3, c3, 0xaa));
+    const __m128 u = _mm_add_ps(_mm_add_ps(p0, p1), p2);                       // R^T t (lane 3: 0 or NaN)
+    const __m128 neg = _mm_xor_ps(u, _mm_set1_ps(-0.0f));
+    const __m128 t = _mm_or_ps(_mm_and_ps(neg, xyz), _mm_set_ps(1.0f, 0.0f, 0.0f, 0.0f));
+    _mm_storeu_ps(out, r0);
+    _mm_storeu_ps(out + 4, r1);
+    _mm_storeu_ps(out + 8, r2);
+    _mm_storeu_ps(out + 12, t);
+}
+
 } // namespace simd
 } // namespace detail
 XFORM_NAMESPACE_END
