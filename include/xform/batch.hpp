@@ -222,6 +222,7 @@ XFORM_VECTORIZE inline bool quat_mat3_block(const quat<T>* in, mat3<T>* out, std
         e[3][t] = (xy - wz) * s2, e[4][t] = ((ww + yy) - (xx + zz)) * s, e[5][t] = (yz + wx) * s2;
         e[6][t] = (xz + wy) * s2, e[7][t] = (yz - wx) * s2, e[8][t] = ((ww + zz) - (xx + yy)) * s;
     }
+    XFORM_NO_LOOP_VECTORIZE
     for (std::size_t t = 0; t < n; ++t)
         out[t] = mat3<T>(vec3<T>(e[0][t], e[1][t], e[2][t]), vec3<T>(e[3][t], e[4][t], e[5][t]),
                          vec3<T>(e[6][t], e[7][t], e[8][t]));
@@ -236,6 +237,7 @@ template <class T>
 XFORM_VECTORIZE inline void mat3_quat_block(const mat3<T>* in, quat<T>* out, std::size_t n) noexcept {
     constexpr std::size_t B = batch_quat_block;
     T r[9][B], rad[B], piv[B], u[6][B];  // r[3 c + k][t]: column c, row k; piv: 0 w, 1 x, 2 y, 3 z
+    XFORM_NO_LOOP_VECTORIZE
     for (std::size_t t = 0; t < n; ++t)  // scalar (GCC vectorizes no 9-float group)
         for (int c = 0; c < 3; ++c) r[3 * c][t] = in[t][c].x, r[3 * c + 1][t] = in[t][c].y, r[3 * c + 2][t] = in[t][c].z;
     for (std::size_t t = 0; t < n; ++t) {
@@ -757,6 +759,7 @@ XFORM_VECTORIZE XFORM_HD inline void mat3s_from_rotation_vectors(const vec3<T>* 
 /// place). Accuracy: mat4 * mat4's (within 2 eps of sum abs(a_rk b_kc)).
 template <class T>
 XFORM_HD constexpr void multiply(const mat4<T>* a, const mat4<T>* b, mat4<T>* out, std::size_t n) noexcept {
+    XFORM_NO_LOOP_VECTORIZE
     for (std::size_t i = 0; i < n; ++i) {
         const mat4<T> ai = a[i], bi = b[i];  // element i read whole before out[i] is written
         out[i] = ai * bi;
@@ -768,6 +771,7 @@ XFORM_HD constexpr void multiply(const mat4<T>* a, const mat4<T>* b, mat4<T>* ou
 template <class T>
 XFORM_HD constexpr void multiply(const mat4<T>& a, const mat4<T>* b, mat4<T>* out, std::size_t n) noexcept {
     const mat4<T> al = a;
+    XFORM_NO_LOOP_VECTORIZE
     for (std::size_t i = 0; i < n; ++i) {
         const mat4<T> bi = b[i];
         out[i] = al * bi;

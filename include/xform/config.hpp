@@ -116,6 +116,17 @@
 #define XFORM_VECTORIZE
 #endif
 
+// XFORM_NO_LOOP_VECTORIZE, written before a loop: keeps Clang's loop vectorizer off it. For the
+// batch loops over whole mat3 and mat4 elements (9 and 16 components), which Clang vectorizes
+// across elements with gathers and scatters, slower than one element at a time (measured with
+// clang++-16 -O2 -march=native on 1024 elements: multiply<double> 22.6 against 8.2 ns a product).
+// Elsewhere it is empty.
+#if defined(__clang__) && !defined(__CUDA__)
+#define XFORM_NO_LOOP_VECTORIZE _Pragma("clang loop vectorize(disable)")
+#else
+#define XFORM_NO_LOOP_VECTORIZE
+#endif
+
 // ---------------------------------------------------------------------------------------------
 // Fast math breaks the NaN and infinity guarantees documented throughout xform.
 // ---------------------------------------------------------------------------------------------
