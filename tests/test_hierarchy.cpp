@@ -65,6 +65,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <iterator>
 #include <limits>
 #include <optional>
@@ -423,10 +424,13 @@ snapshot take(const xf::hierarchy<L>& h, const std::vector<node_handle>& probes)
 }
 
 /// Runs a refused edit on h: it must return `expected` and change nothing, neither now nor in
-/// what the next update() does (compared with a copy taken before, updated the same way).
-template <class L, class F>
-void expect_refused(xf::hierarchy<L>& h, const std::vector<node_handle>& probes, hierarchy_status expected,
-                    const char* what, F&& edit) {
+/// what the next update() does (compared with a copy taken before, updated the same way). One
+/// out-of-line body per local type, the edit passed as a std::function: a template per edit
+/// lambda inlined the copies, updates and snapshots into every call site (about 40 of them),
+/// which took Clang's and GCC's optimizers minutes on this file under the sanitizers.
+template <class L>
+XT_ONE_SITE void expect_refused_impl(xf::hierarchy<L>& h, const std::vector<node_handle>& probes, hierarchy_status expected,
+                                     const char* what, const std::function<hierarchy_status(xf::hierarchy<L>&)>& edit) {
     SCOPED_TRACE(what);
     xf::hierarchy<L> before;
     ASSERT_EQ(before.copy_from(h), hierarchy_status::ok);
@@ -439,6 +443,11 @@ void expect_refused(xf::hierarchy<L>& h, const std::vector<node_handle>& probes,
     ASSERT_EQ(b.copy_from(before), hierarchy_status::ok);
     EXPECT_EQ(a.update(), b.update()) << what << ": the pending update changed";
     EXPECT_TRUE(same(take(a, probes), take(b, probes))) << what << ": after update()";
+}
+template <class L, class F>
+void expect_refused(xf::hierarchy<L>& h, const std::vector<node_handle>& probes, hierarchy_status expected,
+                    const char* what, F&& edit) {
+    expect_refused_impl<L>(h, probes, expected, what, std::function<hierarchy_status(xf::hierarchy<L>&)>(std::forward<F>(edit)));
 }
 
 // =====================================================================================================
