@@ -15,15 +15,12 @@
 
 #include <xform/detail/atan2.hpp>
 
+#include "sincos_accuracy.hpp"
+
 namespace {
 
 using ld = long double;
-
-ld ulp_error(float got, ld ref) {
-    const float r = static_cast<float>(ref);
-    const ld u = static_cast<ld>(std::nextafter(std::fabs(r), std::numeric_limits<float>::infinity()) - std::fabs(r));
-    return std::fabs(static_cast<ld>(got) - ref) / u;
-}
+using xt::trig::ulp_error;  // the float ulp at the reference's magnitude (sincos_accuracy.hpp)
 
 TEST(SweepAtan2, EveryFloatRatioInBothOctants) {
     ld worst = 0;

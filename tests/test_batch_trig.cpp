@@ -568,13 +568,6 @@ TEST(BatchExp, DoubleIsTheScalarLoop) {
 
 // ---- the logarithm: rotation_vectors and atan2_q1_kernel ----------------------------------------
 
-/// |got - ref| in ulp of ref rounded to float.
-ld atan_ulp(float got, ld ref) {
-    const float r = static_cast<float>(ref);
-    const ld u = static_cast<ld>(std::nextafter(std::fabs(r), std::numeric_limits<float>::infinity()) - std::fabs(r));
-    return std::fabs(static_cast<ld>(got) - ref) / u;
-}
-
 TEST(BatchLog, Atan2KernelWithin2Ulp) {
     // Every kAtanStride-th float ratio t in [0, 1] as (t, 1) and (1, t): both octants, both
     // reductions and the switch between them at t = 1/2 (with den = 1 the division num / den is
@@ -582,7 +575,7 @@ TEST(BatchLog, Atan2KernelWithin2Ulp) {
     ld worst = 0;
     float wy = 0, wx = 0;
     const auto check = [&](float y, float x) {
-        const ld e = atan_ulp(xform::detail::atan2_q1_kernel(y, x), std::atan2(static_cast<ld>(y), static_cast<ld>(x)));
+        const ld e = xt::trig::ulp_error(xform::detail::atan2_q1_kernel(y, x), std::atan2(static_cast<ld>(y), static_cast<ld>(x)));
         if (!(e <= worst)) worst = e, wy = y, wx = x;
     };
     for (std::uint32_t b = 0; b <= bits(1.0f); b += kAtanStride) {
