@@ -451,6 +451,147 @@ TEST(Simd, Mat4InverseWithinConditionTimesEps) {
     EXPECT_LE(worst, 4.0L);
 }
 
+// Per-entry error bounds of the adjugate inverse, from the magnitudes of the terms it sums (long
+// double). inv[c][r] = C / det, where the cofactor C is the 3x3 determinant of m without row c and
+// column r: its six terms k p q each pass through at most 5 roundings of eps/2 (the minor
+// p q - r s: 2, fused or not; the three-term sum k1 g1 - k2 g2 + k3 g3: 3), so C is within
+// 2.5 eps of S = perm|minor| (the permanent: the six terms' absolute sum). det, a 4-term dot of
+// a row or column of m with cofactors (3 more roundings: the product, two sums), is within
+// 4 eps of D = perm|m| (the 24 terms' absolute sum). 1 / det and the product round once each:
+// |inv - exact| <= eps (2.5 S / |det| + |exact| (4 D / |det| + 1)), to first order.
+struct inverse_bound {
+    ld s[4][4];  // S / |det| per entry, column-major
+    ld d;        // D / |det|
+};
+ld perm3_abs(const xt::lmat4& a, int skip_row, int skip_col) {
+    int rs[3], cs[3], nr = 0, nc = 0;
+    for (int i = 0; i < 4; ++i) {
+        if (i != skip_row) rs[nr++] = i;
+        if (i != skip_col) cs[nc++] = i;
+    }
+    const auto e = [&](int i, int j) { return std::fabs(a.at(rs[i], cs[j])); };
+    return e(0, 0) * (e(1, 1) * e(2, 2) + e(1, 2) * e(2, 1)) + e(0, 1) * (e(1, 0) * e(2, 2) + e(1, 2) * e(2, 0)) +
+           e(0, 2) * (e(1, 0) * e(2, 1) + e(1, 1) * e(2, 0));
+}
+inverse_bound adjugate_bound(const xt::lmat4& a) {
+    const ld det = std::fabs(xt::determinant(a));
+    inverse_bound b{};
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) b.s[c][r] = perm3_abs(a, c, r) / det;
+    ld d = 0;
+    for (int j = 0; j < 4; ++j) d += std::fabs(a.at(0, j)) * perm3_abs(a, 0, j);
+    b.d = d / det;
+    return b;
+}
+// The worst of |x - exact| / bound over the entries (1: at the bound).
+ld worst_vs_bound(const m4& x, const xt::lmat4& exact, const inverse_bound& b) {
+    ld w = 0;
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) {
+            const ld e = exact.c[c][r], tol = xt::eps<float>() * (2.5L * b.s[c][r] + std::fabs(e) * (4 * b.d + 1));
+            w = std::fmax(w, std::fabs(static_cast<ld>(x[c][r]) - e) / tol);
+        }
+    return w;
+}
+// The product of two floats, rounded (a volatile store: no contraction into a later sum).
+float rounded_product(float a, float b) {
+    volatile float p = a * b;
+    return p;
+}
+// The kernel's determinant from the scalar path's adjugate, in the kernel's order: at the avx2
+// level row 0 of the adjugate times column 0 of m, elsewhere row 0 of m times column 0 of the
+// adjugate; (p0 + p2) + (p1 + p3), the products rounded.
+float kernel_det(const m4& m, const m4& adj) {
+    float p[4];
+    for (int k = 0; k < 4; ++k)
+        p[k] = XFORM_SIMD_LEVEL == 3 ? rounded_product(m[0][k], adj[k][0]) : rounded_product(m[k][0], adj[0][k]);
+    return (p[0] + p[2]) + (p[1] + p[3]);
+}
+
+// Every level of the kernel against the long double inverse, entry by entry, within the bound
+// above (the bound holds whatever is fused), on random matrices with entries in [-1, 1] and
+// cond_inf up to 1e3, on matrices of prescribed condition 1 to 1e4 and on such matrices with
+// columns and rows scaled by 2^-10 to 2^10 (entries of mixed magnitude, where a wrong cofactor
+// or sign would stand out: the bound is per entry).
+TEST(Simd, Mat4InverseWithinTheAdjugateBoundOfEachEntry) {
+    SCOPED_TRACE(xt::seed_trace());
+    xt::rng r(11);
+    ld worst = 0, worst_scalar = 0;
+    int cases = 0;
+    const auto check = [&](const m4& m) {
+        const xt::lmat4 a = xt::to_lmatn(m);
+        const xt::lmat4 exact = xt::inverse(a);
+        const inverse_bound b = adjugate_bound(a);
+        const m4 x = xform::detail::inverse_simd(m);
+        worst = std::fmax(worst, worst_vs_bound(x, exact, b));
+        worst_scalar = std::fmax(worst_scalar, worst_vs_bound(xform::detail::inverse_scalar(m), exact, b));
+        ++cases;
+    };
+    for (int i = 0; i < 4000; ++i) {
+        const m4 m = random_m4(r);
+        if (xt::cond_inf(xt::to_lmatn(m)) * xt::eps<float>() > 1e-4L) continue;
+        check(m);
+    }
+    for (int k = 0; k <= 4; ++k)
+        for (int i = 0; i < 400; ++i) {
+            m4 m = xt::from_lmatn<float, 4>(xt::matrix_with_condition<4>(r, std::pow(10.0L, k)));
+            if (i % 2 == 1) {  // exact power-of-two scalings of the columns and rows
+                int ec[4], er[4];
+                for (int j = 0; j < 4; ++j) {
+                    ec[j] = static_cast<int>(std::lround(r.uniform(-10, 10)));
+                    er[j] = static_cast<int>(std::lround(r.uniform(-10, 10)));
+                }
+                for (int c = 0; c < 4; ++c)
+                    for (int j = 0; j < 4; ++j) m[c][j] = std::ldexp(m[c][j], ec[c] + er[j]);
+            }
+            check(m);
+        }
+    std::printf("[measured] simd mat4 inverse (%s): %d cases, worst %.3Lf of the per-entry adjugate bound (scalar path %.3Lf)\n",
+                xform::simd_level_name, cases, worst, worst_scalar);
+    EXPECT_GT(cases, 3000);
+    EXPECT_LE(worst, 1.0L);
+}
+
+// Against the scalar path: the kernel is the scalar adjugate times the reciprocal of its own
+// determinant (kernel_det, in the kernel's order; the scalar path's det is the Laplace expansion,
+// rounded otherwise). Bitwise where nothing can fuse (sse2, sse4). Where FMA fuses, the kernel's
+// minors and cofactors are fused as GCC and Clang contract the scalar expressions (0 differing
+// entries printed with both at -O2); a path contracted otherwise differs in the cofactors by at
+// most 2 x 2.5 eps of S and in det by 2 x 4 eps of D (each side within the bound of
+// Mat4InverseWithinTheAdjugateBoundOfEachEntry), plus the two roundings of 1 / det and of the
+// product on each side: |x - ref| <= eps (5 S / |det| + |ref| (8 D / |det| + 2)).
+TEST(Simd, Mat4InverseIsTheScalarAdjugateOverItsDeterminant) {
+    SCOPED_TRACE(xt::seed_trace());
+    xt::rng r(12);
+    int differing = 0, cases = 0;
+    ld worst = 0;
+    for (int i = 0; i < 4000; ++i) {
+        const m4 m = i % 4 == 3 ? xt::from_lmatn<float, 4>(xt::matrix_with_condition<4>(r, std::pow(10.0L, i % 3)))
+                                : random_m4(r, i % 4 == 0 ? -1000 : -1, i % 4 == 0 ? 1000 : 1);
+        const xt::lmat4 a = xt::to_lmatn(m);
+        if (xt::cond_inf(a) * xt::eps<float>() > 1e-3L) continue;
+        const m4 adj = xform::detail::adjugate(m).adj;
+        const m4 ref = adj * (1.0f / kernel_det(m, adj));
+        const m4 x = xform::detail::inverse_simd(m);
+        const inverse_bound b = adjugate_bound(a);
+        for (int c = 0; c < 4; ++c)
+            for (int k = 0; k < 4; ++k) {
+                const ld e = static_cast<ld>(ref[c][k]), tol = xt::eps<float>() * (5 * b.s[c][k] + std::fabs(e) * (8 * b.d + 2));
+                worst = std::fmax(worst, std::fabs(static_cast<ld>(x[c][k]) - e) / tol);
+                differing += std::memcmp(&x[c][k], &ref[c][k], sizeof(float)) != 0;
+            }
+        ++cases;
+    }
+    std::printf("[measured] simd mat4 inverse (%s): %d of %d entries differ from the scalar adjugate over the kernel's det; "
+                "worst %.3Lf of the bound\n",
+                xform::simd_level_name, differing, 16 * cases, worst);
+    EXPECT_GT(cases, 3000);
+    EXPECT_LE(worst, 1.0L);
+    if (!xt::kMayFuse) {
+        EXPECT_EQ(differing, 0);
+    }
+}
+
 // The documented edges of inverse(mat4): exactly singular -> every entry infinite or NaN; NaN
 // anywhere -> all NaN; the identity and exact diagonals -> exact.
 TEST(Simd, Mat4InverseKeepsTheDocumentedEdges) {

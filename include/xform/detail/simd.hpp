@@ -33,6 +33,36 @@ XFORM_INLINE __m128 madd(__m128 a, __m128 b, __m128 c) noexcept {
 #endif
 }
 
+#if XFORM_SIMD_LEVEL >= 3 && defined(__AVX2__) && defined(__FMA__)
+/// 8 floats, one 256-bit register, in the compilers' vector extensions (as f32x16 below).
+using f32x8 = float __attribute__((vector_size(32)));
+using i32x8 = int __attribute__((vector_size(32)));
+
+/// a * b + c with one rounding (vfmadd...ps ymm, the builtin _mm256_fmadd_ps wraps in GCC and
+/// Clang); negated operands give the fused a * b - c and c - a * b.
+XFORM_INLINE f32x8 madd(f32x8 a, f32x8 b, f32x8 c) noexcept { return __builtin_ia32_vfmaddps256(a, b, c); }
+#endif
+
+#if XFORM_SIMD_LEVEL >= 4 && defined(__AVX512F__)
+/// 16 floats, one 512-bit register, in the compilers' vector extensions (GCC and Clang), so that
+/// the 512-bit kernels need no <immintrin.h>: arithmetic by operators, shuffles by
+/// __builtin_shufflevector (the compiler picks vpermps, vshufps or vpermilps).
+using f32x16 = float __attribute__((vector_size(64)));
+using i32x16 = int __attribute__((vector_size(64)));
+
+/// a * b + c with one rounding (vfmadd...ps zmm: the builtin _mm512_fmadd_ps wraps, in GCC and
+/// Clang alike); negate b or c for the fused forms a * b - c and c - a * b, which the compiler
+/// folds into vfmsub / vfnmadd. The avx512 level implies FMA (config.hpp).
+XFORM_INLINE f32x16 madd(f32x16 a, f32x16 b, f32x16 c) noexcept {
+#if defined(__clang__)
+    using mask16 = unsigned short;  // the builtins' __mmask16 parameter: unsigned in Clang, signed in GCC
+#else
+    using mask16 = short;
+#endif
+    return __builtin_ia32_vfmaddps512_mask(a, b, c, static_cast<mask16>(-1), 4 /* _MM_FROUND_CUR_DIRECTION */);
+}
+#endif
+
 /// Flips the sign of the lanes whose mask lane is -0.0f (exactly, as scalar negation does).
 XFORM_INLINE __m128 flip_sign(__m128 v, __m128 mask) noexcept { return _mm_xor_ps(v, mask); }
 

@@ -87,7 +87,112 @@ XFORM_INLINE void mat4_mul(const float* a, const float* b, float* out) noexcept 
 /// times column 0 of the adjugate, and the adjugate times 1 / det. Each vector below holds one
 /// column of the result: lanes (r0, r1, r2, r3)[j] of the adjugate's rows, r0 and r1 from b, a
 /// and the t minors, r2 and r3 from d, c and the s minors.
+///
+/// Three forms, by level, each computing the same adjugate:
+/// - avx512: the whole matrix is one 512-bit register and so is the adjugate, its four columns
+///   side by side: 9 one-source permutes of m, 6 minor operations (3 products, 3 fused
+///   multiply-subtracts), 3 cofactor ones (a product, 2 fused), 1 sign flip; det in 128 bits
+///   (1 permute, 1 product, 2 shuffles, 2 sums), 1 / det by a scalar division, broadcast, 1
+///   product: 29 instructions with the load and the store.
+/// - avx2: the rows of the adjugate two per 256-bit register, then a transpose: 4 loads with
+///   inserts, 12 in-half permutes, 6 minor and 6 cofactor operations, 4 transposing shuffles, det
+///   (1 sign flip, 1 product, 2 shuffles, 2 sums), 1 division, broadcast, 1 sign flip, 2
+///   products: about 50.
+/// - sse2, sse4 (and where the above do not compile): 128 bits, unfused: 19 shuffles, 29
+///   products, 16 sums and 4 sign flips, the division, about 75.
+/// The 512 and 256-bit forms fuse the minors and cofactors as GCC and Clang contract the scalar
+/// expressions (p q - r s as fmsub(p, q, r s), then + u v fused into it): their adjugate is
+/// bitwise detail::adjugate's where the scalar path is contracted that way (GCC 12 and Clang 16
+/// at -O2 with FMA; tests/test_simd.cpp bounds the difference otherwise). The 128-bit form is
+/// not fused even where FMA is available: on AMD Zen 5 the fused form moves every sum onto the
+/// two multiply pipes and measured slower (6.2 against 5.5 ns an inverse, where the 256-bit form
+/// takes 4.4 and the 512-bit 3.2, in one run).
 XFORM_INLINE void mat4_inverse(const float* m, float* out) noexcept {
+#if XFORM_SIMD_LEVEL >= 4 && defined(__AVX512F__)
+    f32x16 v;
+    std::memcpy(&v, m, sizeof v);  // lanes 0-3: a, 4-7: b, 8-11: c, 12-15: d
+    // Within each group of four lanes: P_k = (c_k, c_k, a_k, a_k), Q_k = (d_k, d_k, b_k, b_k), so
+    // F_kl = P_k Q_l - P_l Q_k = (t_kl, t_kl, s_kl, s_kl); the factors K_k = (b_k, a_k, d_k, c_k).
+#define XFORM_INV_P(k) 8 + k, 8 + k, k, k
+#define XFORM_INV_Q(k) 12 + k, 12 + k, 4 + k, 4 + k
+#define XFORM_INV_K(k) 4 + k, k, 12 + k, 8 + k
+    const f32x16 p2211 = __builtin_shufflevector(v, v, XFORM_INV_P(2), XFORM_INV_P(2), XFORM_INV_P(1), XFORM_INV_P(1));
+    const f32x16 p3332 = __builtin_shufflevector(v, v, XFORM_INV_P(3), XFORM_INV_P(3), XFORM_INV_P(3), XFORM_INV_P(2));
+    const f32x16 p1000 = __builtin_shufflevector(v, v, XFORM_INV_P(1), XFORM_INV_P(0), XFORM_INV_P(0), XFORM_INV_P(0));
+    const f32x16 q3332 = __builtin_shufflevector(v, v, XFORM_INV_Q(3), XFORM_INV_Q(3), XFORM_INV_Q(3), XFORM_INV_Q(2));
+    const f32x16 q2211 = __builtin_shufflevector(v, v, XFORM_INV_Q(2), XFORM_INV_Q(2), XFORM_INV_Q(1), XFORM_INV_Q(1));
+    const f32x16 q1000 = __builtin_shufflevector(v, v, XFORM_INV_Q(1), XFORM_INV_Q(0), XFORM_INV_Q(0), XFORM_INV_Q(0));
+    // The minors each column's cofactors take, in the order of their terms.
+    const f32x16 g1 = madd(p2211, q3332, -(p3332 * q2211));  // (F23, F23, F13, F12)
+    const f32x16 g2 = madd(p1000, q3332, -(p3332 * q1000));  // (F13, F03, F03, F02)
+    const f32x16 g3 = madd(p1000, q2211, -(p2211 * q1000));  // (F12, F02, F01, F01)
+    const f32x16 k1 = __builtin_shufflevector(v, v, XFORM_INV_K(1), XFORM_INV_K(0), XFORM_INV_K(0), XFORM_INV_K(0));
+    const f32x16 k2 = __builtin_shufflevector(v, v, XFORM_INV_K(2), XFORM_INV_K(2), XFORM_INV_K(1), XFORM_INV_K(1));
+    const f32x16 k3 = __builtin_shufflevector(v, v, XFORM_INV_K(3), XFORM_INV_K(3), XFORM_INV_K(3), XFORM_INV_K(2));
+#undef XFORM_INV_P
+#undef XFORM_INV_Q
+#undef XFORM_INV_K
+    // (k1 g1 - k2 g2) + k3 g3, then the cofactor signs: lanes 1, 3 of columns 0, 2; 0, 2 of 1, 3.
+    const int n = static_cast<int>(0x80000000u);
+    const i32x16 sign = {0, n, 0, n, n, 0, n, 0, 0, n, 0, n, n, 0, n, 0};
+    const f32x16 adj = reinterpret_cast<f32x16>(reinterpret_cast<i32x16>(madd(k3, g3, madd(k1, g1, -(k2 * g2)))) ^ sign);
+    // det = row 0 of m . column 0 of the adjugate, ((p0 + p2) + (p1 + p3)) as below.
+    using f32x4 = float __attribute__((vector_size(16)));
+    f32x4 p = __builtin_shufflevector(v, v, 0, 4, 8, 12) * __builtin_shufflevector(adj, adj, 0, 1, 2, 3);
+    p = p + __builtin_shufflevector(p, p, 2, 3, 0, 1);
+    p = p + __builtin_shufflevector(p, p, 1, 0, 3, 2);
+    // A scalar 1 / det, then broadcast (a 128-bit vector widened by __builtin_shufflevector goes
+    // through memory with GCC 12, a store-forwarding stall that doubled the time).
+    const f32x16 r = adj * (1.0f / p[0]);
+    std::memcpy(out, &r, sizeof r);
+#elif XFORM_SIMD_LEVEL >= 3 && defined(__AVX2__) && defined(__FMA__)
+    // The rows of the adjugate, two per 256-bit register, then a transpose. x = [a | c] and
+    // y = [b | d] give the factors, xs = [c | a] and ys = [d | b] the minors, as (t | s), so that
+    // every permute stays within its 128-bit half (vpermilps): rows 0 and 2 are
+    // (b | d)1 (t | s)1 - (b | d)2 (t | s)2 + (b | d)3 (t | s)3, rows 1 and 3 the same of (a | c),
+    // negated.
+    using f32x4 = float __attribute__((vector_size(16)));
+    using i32x4 = int __attribute__((vector_size(16)));
+    f32x4 a, b, c, d;
+    std::memcpy(&a, m, sizeof a);
+    std::memcpy(&b, m + 4, sizeof b);
+    std::memcpy(&c, m + 8, sizeof c);
+    std::memcpy(&d, m + 12, sizeof d);
+    const f32x8 x = __builtin_shufflevector(a, c, 0, 1, 2, 3, 4, 5, 6, 7);
+    const f32x8 y = __builtin_shufflevector(b, d, 0, 1, 2, 3, 4, 5, 6, 7);
+    const f32x8 xs = __builtin_shufflevector(c, a, 0, 1, 2, 3, 4, 5, 6, 7);
+    const f32x8 ys = __builtin_shufflevector(d, b, 0, 1, 2, 3, 4, 5, 6, 7);
+#define XFORM_INV_H(v, i, j, k, l) __builtin_shufflevector(v, v, i, j, k, l, 4 + i, 4 + j, 4 + k, 4 + l)
+    const f32x8 x2211 = XFORM_INV_H(xs, 2, 2, 1, 1), x3332 = XFORM_INV_H(xs, 3, 3, 3, 2), x1000 = XFORM_INV_H(xs, 1, 0, 0, 0);
+    const f32x8 y2211 = XFORM_INV_H(ys, 2, 2, 1, 1), y3332 = XFORM_INV_H(ys, 3, 3, 3, 2), y1000 = XFORM_INV_H(ys, 1, 0, 0, 0);
+    const f32x8 g1 = madd(x2211, y3332, -(x3332 * y2211));  // (t23, t23, t13, t12 | s...)
+    const f32x8 g2 = madd(x1000, y3332, -(x3332 * y1000));  // (t13, t03, t03, t02 | s...)
+    const f32x8 g3 = madd(x1000, y2211, -(x2211 * y1000));  // (t12, t02, t01, t01 | s...)
+    const f32x8 b1 = XFORM_INV_H(y, 1, 0, 0, 0), b2 = XFORM_INV_H(y, 2, 2, 1, 1), b3 = XFORM_INV_H(y, 3, 3, 3, 2);
+    const f32x8 a1 = XFORM_INV_H(x, 1, 0, 0, 0), a2 = XFORM_INV_H(x, 2, 2, 1, 1), a3 = XFORM_INV_H(x, 3, 3, 3, 2);
+#undef XFORM_INV_H
+    // Rows 0 | 2 and -(rows 1 | 3), each but for the signs of lanes 1 and 3: the negation exact,
+    // as -((p - r) + u) rounds as (r - p) - u (the same products fused).
+    const f32x8 e = madd(b3, g3, madd(b1, g1, -(b2 * g2)));
+    const f32x8 f = madd(-a3, g3, madd(-a1, g1, a2 * g2));
+    // Transposed: columns (0 | 1) and (2 | 3), columns 1 and 3 negated (the lanes 1, 3 above).
+    const f32x8 lo = __builtin_shufflevector(e, f, 0, 8, 1, 9, 4, 12, 5, 13);
+    const f32x8 hi = __builtin_shufflevector(e, f, 2, 10, 3, 11, 6, 14, 7, 15);
+    const f32x8 c01 = __builtin_shufflevector(lo, lo, 0, 1, 4, 5, 2, 3, 6, 7);
+    const f32x8 c23 = __builtin_shufflevector(hi, hi, 0, 1, 4, 5, 2, 3, 6, 7);
+    // det = row 0 of the adjugate . column 0 of m (row 0: e's low half, lanes 1 and 3 negated),
+    // ((p0 + p2) + (p1 + p3)); one scalar division, broadcast, negated for columns 1 and 3.
+    const int n = static_cast<int>(0x80000000u);
+    f32x4 p = reinterpret_cast<f32x4>(reinterpret_cast<i32x4>(a) ^ i32x4{0, n, 0, n}) * __builtin_shufflevector(e, e, 0, 1, 2, 3);
+    p = p + __builtin_shufflevector(p, p, 2, 3, 0, 1);
+    p = p + __builtin_shufflevector(p, p, 1, 0, 3, 2);
+    const float inv_det = 1.0f / p[0];
+    const f32x8 s = reinterpret_cast<f32x8>(reinterpret_cast<i32x8>(f32x8{inv_det, inv_det, inv_det, inv_det, inv_det, inv_det, inv_det, inv_det}) ^
+                                            i32x8{0, 0, 0, 0, n, n, n, n});
+    const f32x8 r01 = c01 * s, r23 = c23 * s;
+    std::memcpy(out, &r01, sizeof r01);
+    std::memcpy(out + 8, &r23, sizeof r23);
+#else
     const __m128 a = _mm_loadu_ps(m), b = _mm_loadu_ps(m + 4), c = _mm_loadu_ps(m + 8), d = _mm_loadu_ps(m + 12);
     const __m128 ab_xy = _mm_unpacklo_ps(a, b);  // (a.x, b.x, a.y, b.y)
     const __m128 cd_xy = _mm_unpacklo_ps(c, d);  // (c.x, d.x, c.y, d.y)
@@ -130,6 +235,7 @@ XFORM_INLINE void mat4_inverse(const float* m, float* out) noexcept {
     _mm_storeu_ps(out + 4, _mm_mul_ps(c1, inv_det));
     _mm_storeu_ps(out + 8, _mm_mul_ps(c2, inv_det));
     _mm_storeu_ps(out + 12, _mm_mul_ps(c3, inv_det));
+#endif
 }
 
 /// out = the rigid inverse of m, (R^T, -R^T t), as inverse.hpp's rigid_inverse: the 4x4 transpose
