@@ -28,6 +28,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "detail/atan2.hpp"
 #include "affine.hpp"
 #include "mat.hpp"
 #include "quat.hpp"
@@ -231,24 +232,24 @@ template <class T>
         const T cb = std::hypot(m(0, 0), m(0, 1));
         const bool lock = cb <= tol;
         // the first angle starts the dependent chain (atan2 -> sincos -> atan2): issue it first
-        const T a = lock ? T(0) : std::atan2(-m(1, 2), m(2, 2));
-        const T b = std::atan2(m(0, 2), cb);
+        const T a = lock ? T(0) : detail::atan2_by_atan(-m(1, 2), m(2, 2));
+        const T b = detail::atan2_by_atan(m(0, 2), cb);
         const T sa = std::sin(a), ca = std::cos(a);
         const T n10 = ca * m(1, 0) + sa * m(2, 0);
         const T n11 = ca * m(1, 1) + sa * m(2, 1);
-        const T c = std::atan2(n10, n11);
+        const T c = detail::atan2_by_atan(n10, n11);
         return detail::finish(f, a, b, c, cb, lock);
     }
     // M = Rx(a) Ry(b) Rx(c): M00 = cos b, hypot(M01, M02) = sin b >= 0,
     // (M10, M20) = sin b (sin a, -cos a); residual Rx(-a) M = Ry(b) Rx(c): (-N12, N11) = (sin c, cos c).
     const T sb = std::hypot(m(0, 1), m(0, 2));
     const bool lock = sb <= tol;
-    const T a = lock ? T(0) : std::atan2(m(1, 0), -m(2, 0));
-    const T b = std::atan2(sb, m(0, 0));
+    const T a = lock ? T(0) : detail::atan2_by_atan(m(1, 0), -m(2, 0));
+    const T b = detail::atan2_by_atan(sb, m(0, 0));
     const T sa = std::sin(a), ca = std::cos(a);
     const T n12 = ca * m(1, 2) + sa * m(2, 2);
     const T n11 = ca * m(1, 1) + sa * m(2, 1);
-    const T c = std::atan2(-n12, n11);
+    const T c = detail::atan2_by_atan(-n12, n11);
     return detail::finish(f, a, b, c, sb, lock);
 }
 
@@ -280,7 +281,7 @@ template <class T>
         // Rx(a) Ry(b) Rx(c): w = cB cos(A+C), x = cB sin(A+C), y = sB cos(A-C), z = sB sin(A-C)
         // with A, B, C the half angles.
         const T hc = std::hypot(w, x), hs = std::hypot(y, z);
-        const T b = T(2) * std::atan2(hs, hc);
+        const T b = T(2) * detail::atan2_by_atan(hs, hc);
         const T n = std::hypot(hc, hs);
         const T lock_measure = n > T(0) ? T(2) * (hc / n) * (hs / n) : T(0);  // |sin b| = 2 |cB sB|
         const bool lock = lock_measure <= tol;
@@ -288,14 +289,14 @@ template <class T>
         // (w + i x)(y + i z) and (w + i x) conj(y + i z): one atan2 each, already in [-pi, pi].
         T a, c;
         if (!lock) {
-            a = std::atan2(w * z + x * y, w * y - x * z);
-            c = std::atan2(x * y - w * z, w * y + x * z);
+            a = detail::atan2_by_atan(w * z + x * y, w * y - x * z);
+            c = detail::atan2_by_atan(x * y - w * z, w * y + x * z);
         } else if (hs <= hc) {  // b ~ 0: R = Rx(a + c); c = 2 (A+C) = arg((w + i x)^2)
             a = T(0);
-            c = std::atan2(T(2) * w * x, (w - x) * (w + x));
+            c = detail::atan2_by_atan(T(2) * w * x, (w - x) * (w + x));
         } else {  // b ~ pi: R = Rx(a - c) Ry(pi); c = -2 (A-C) = arg(conj(y + i z)^2)
             a = T(0);
-            c = std::atan2(T(-2) * y * z, (y - z) * (y + z));
+            c = detail::atan2_by_atan(T(-2) * y * z, (y - z) * (y + z));
         }
         return detail::finish(f, detail::wrap_pi(a), b, detail::wrap_pi(c), lock_measure, lock);
     }
@@ -304,21 +305,21 @@ template <class T>
     const T p0 = y + w, p1 = x + z, m0 = w - y, m1 = x - z;
     const T hp = std::hypot(p0, p1), hm = std::hypot(m0, m1);
     const T n = std::hypot(hp, hm);
-    const T b = n > T(0) ? T(2) * std::atan2(hp, hm) - half_pi_v<T> : T(0);  // the zero quaternion gives 0
+    const T b = n > T(0) ? T(2) * detail::atan2_by_atan(hp, hm) - half_pi_v<T> : T(0);  // the zero quaternion gives 0
     // cos b = sin(2 B') = 2 sin B' cos B'
     const T lock_measure = n > T(0) ? T(2) * (hp / n) * (hm / n) : T(0);
     const bool lock = lock_measure <= tol;
     // a and c as the arguments of (p0 + i p1)(m0 + i m1) and (p0 + i p1) conj(m0 + i m1)
     T a, c;
     if (!lock) {
-        a = std::atan2(p0 * m1 + p1 * m0, p0 * m0 - p1 * m1);
-        c = std::atan2(p1 * m0 - p0 * m1, p0 * m0 + p1 * m1);
+        a = detail::atan2_by_atan(p0 * m1 + p1 * m0, p0 * m0 - p1 * m1);
+        c = detail::atan2_by_atan(p1 * m0 - p0 * m1, p0 * m0 + p1 * m1);
     } else if (hm <= hp) {  // b ~ +pi/2: R = Rx(a + c) Ry(pi/2); c = 2 (A+C)
         a = T(0);
-        c = std::atan2(T(2) * p0 * p1, (p0 - p1) * (p0 + p1));
+        c = detail::atan2_by_atan(T(2) * p0 * p1, (p0 - p1) * (p0 + p1));
     } else {  // b ~ -pi/2: R = Rx(a - c) Ry(-pi/2); c = -2 (A-C)
         a = T(0);
-        c = std::atan2(T(-2) * m0 * m1, (m0 - m1) * (m0 + m1));
+        c = detail::atan2_by_atan(T(-2) * m0 * m1, (m0 - m1) * (m0 + m1));
     }
     return detail::finish(f, detail::wrap_pi(a), b, detail::wrap_pi(c), lock_measure, lock);
 }

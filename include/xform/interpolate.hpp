@@ -18,6 +18,7 @@
 
 #include <cmath>
 
+#include "detail/atan2.hpp"
 #include "quat.hpp"
 
 XFORM_NAMESPACE_BEGIN
@@ -54,7 +55,7 @@ XFORM_HD inline T quat_length(const quat<T>& q) noexcept {
 template <class T>
 [[nodiscard]] XFORM_HD inline quat<T> slerp(const quat<T>& q0, const quat<T>& q1, type_identity_t<T> t) noexcept {
     const quat<T> p = dot(q0, q1) < T(0) ? -q1 : q1;
-    const T omega = T(2) * std::atan2(detail::quat_length(q0 - p), detail::quat_length(q0 + p));
+    const T omega = T(2) * detail::atan2_by_atan(detail::quat_length(q0 - p), detail::quat_length(q0 + p));
     return detail::slerp_weights(q0, p, omega, t);
 }
 
@@ -78,7 +79,7 @@ template <class T>
     const quat<T> dq = q1 - q0;
     quat<T> m = q0 + q1;
     const T a = detail::quat_length(dq), b = detail::quat_length(m);
-    const T omega = T(2) * std::atan2(a, b);
+    const T omega = T(2) * detail::atan2_by_atan(a, b);
     if (!(dot(q0, q1) < T(0))) return detail::slerp_weights(q0, q1, omega, t);  // as slerp; NaN too
     const quat<T> d = dq / a;  // a > 0: q0 . q1 < 0 rules out q1 == q0
     m = m - d * dot(m, d);

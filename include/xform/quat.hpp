@@ -10,6 +10,7 @@
 
 #include <type_traits>
 
+#include "detail/atan2.hpp"
 #include "vec.hpp"
 
 XFORM_NAMESPACE_BEGIN
@@ -307,7 +308,7 @@ XFORM_HD inline vec_norm_w<T> vec_norm_w_of(const vec3<T>& v, T w) noexcept {
 template <class T>
 [[nodiscard]] XFORM_HD inline T angle(const quat<T>& q) noexcept {
     const detail::vec_norm_w<T> p = detail::vec_norm_w_of(q.vec(), q.w);
-    return T(2) * std::atan2(p.n, std::fabs(p.w));
+    return T(2) * detail::atan2_by_atan(p.n, std::fabs(p.w));
 }
 
 /// Unit rotation axis v / |v| with the sign of w folded in, so that angle(q) in [0, pi] and

@@ -24,6 +24,7 @@
 #include <cmath>
 #include <limits>
 
+#include "detail/atan2.hpp"
 #include "angle.hpp"
 #include "quat.hpp"
 
@@ -57,7 +58,7 @@ template <class T>
     const T ln = std::log(length(q.xyzw()));
     if (a > T(0)) {
         // th / a would overflow for a below pi / max (tiny v, w <= 0): scaled_to_length handles it
-        return quat<T>(detail::scaled_to_length(v, a, std::atan2(a, q.w)), ln);
+        return quat<T>(detail::scaled_to_length(v, a, detail::atan2_by_atan(a, q.w)), ln);
     }
     if (q.w < T(0)) return quat<T>(vec3<T>(pi_v<T>, T(0), T(0)), ln);
     return quat<T>(v * T(0), ln);  // (0, ln w), w = +inf included; NaN in v or w propagates
@@ -75,7 +76,7 @@ template <class T>
     const T a = length(v);
     const T m = std::pow(length(c.xyzw()), t);
     if (!(a > T(0))) return quat<T>(v * T(0) * t, m);  // real q: (0, |q|^t); NaN propagates
-    const T alpha = std::atan2(a, c.w);
+    const T alpha = detail::atan2_by_atan(a, c.w);
     const T phi = t * alpha;
     if (alpha < detail::limits<T>::min()) {
         // a subnormal half angle keeps few bits: sin(t alpha) / a = t sinc(t alpha) alpha / a with

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <limits>
 
+#include "detail/atan2.hpp"
 #include "mat.hpp"
 #include "quat.hpp"
 
@@ -274,7 +275,7 @@ template <class T>
     const quat<T> q = canonical(q0);
     const detail::vec_norm_w<T> p = detail::vec_norm_w_of(q.vec(), q.w);
     if (p.n == T(0)) return q.w == q.w ? vec3<T>() : vec3<T>(q.w);  // identity or zero quaternion (+0)
-    const T theta = T(2) * std::atan2(p.n, p.w);
+    const T theta = T(2) * detail::atan2_by_atan(p.n, p.w);
     return detail::scaled_to_length(p.v, p.n, theta);  // tiny non-unit q: no overflow
 }
 

@@ -40,6 +40,7 @@
 #include <limits>
 #include <utility>
 
+#include "detail/atan2.hpp"
 #include "angle.hpp"
 #include "mat.hpp"
 #include "quat.hpp"
@@ -146,7 +147,7 @@ XFORM_HD inline log_split<T> split_log(const quat<T>& q0) noexcept {
         if (q.w != q.w) return {vec3<T>(q.w), {vec3<T>(q.w), q.w, q.w, q.w}};  // NaN w
         return {vec3<T>(), {vec3<T>(), T(0), T(0), T(1)}};
     }
-    const T theta = T(2) * std::atan2(p.n, p.w);
+    const T theta = T(2) * detail::atan2_by_atan(p.n, p.w);
     return {scaled_to_length(p.v, p.n, theta), {p.v / p.n, theta, p.n, p.w}};
 }
 

@@ -37,6 +37,7 @@
 #include <cmath>
 #include <limits>
 
+#include "detail/atan2.hpp"
 #include "quat.hpp"
 
 XFORM_NAMESPACE_BEGIN
@@ -120,7 +121,7 @@ template <class T>
     const T a = dot(q.vec(), unit_axis);
     if (!std::isfinite(a) || !std::isfinite(q.w)) return detail::limits<T>::quiet_NaN();
     const detail::twist_pair<T> p = detail::swing_twist_pair(a, q.w);
-    return T(2) * std::atan2(p.s, p.c);
+    return T(2) * detail::atan2_by_atan(p.s, p.c);
 }
 
 XFORM_NAMESPACE_END

@@ -1,6 +1,24 @@
-// xform: a branch-free float arc tangent of a first-quadrant ratio, atan2(y, x) for y, x >= 0,
-// for the batch logarithm (batch.hpp), written so that GCC (-O2 with XFORM_VECTORIZE,
-// config.hpp) and Clang vectorize a loop over it: no calls, no branches, no tables.
+// xform: two arc tangents of two arguments.
+//
+// atan2_by_atan(y, x): what the scalar functions call (rotation_vector, angle, slerp,
+// euler_from_*, log, ...) in place of std::atan2. glibc's atan2f costs 15 ns here against 6.4 for
+// atanf and 9.4 for the double atan of a ratio (GCC 12, -O2 -march=native, this project's CPU),
+// and is not the most accurate of the three: 1.36 ulp measured. For float, the octant is reduced
+// here, without branches, and one double std::atan of a ratio in [0, 1] does the rest:
+//   |atan2(y, x)| = base + s atan(num / den),  num = min(|y|, |x|), den = max(|y|, |x|),
+// with (base, s) = (0, +1) for |y| <= |x|, x >= 0; (pi/2, -1) for |y| > |x|, x >= 0;
+// (pi/2, +1) for |y| > |x|, x < 0; (pi, -1) for |y| <= |x|, x < 0 (x < 0: sign bit, so -0 too),
+// and the sign of y. In double the quotient, the arc tangent and the sum each err by about 2^-53,
+// so the float result is rounded once: 0.50 ulp measured against atan2l (tests/test_atan2.cpp,
+// all octants, strided sweeps of every ratio and random pairs; 1 asserted). The special values
+// are std::atan2's (C Annex F), tested bitwise: +-0 and -0 / +0 in x give +-0 or +-pi,
+// infinities +-pi/4, +-3pi/4, +-pi/2, NaN in either gives NaN. double and long double (where
+// glibc's atan2 is within 0.52 ulp and no wider type is at hand), and CUDA device code (whose
+// atan2 is fast), call std::atan2.
+//
+// atan2_q1_kernel(y, x), float, first quadrant: a branch-free polynomial arc tangent for the
+// batch logarithm (batch.hpp), written so that GCC (-O2 with XFORM_VECTORIZE, config.hpp) and
+// Clang vectorize a loop over it: no calls, no branches, no tables.
 //
 // Algorithm (per element):
 //  1. Octant: with num = min(y, x) and den = max(y, x), atan2(y, x) = r for y <= x and
@@ -29,11 +47,40 @@
 #ifndef XFORM_DETAIL_ATAN2_HPP
 #define XFORM_DETAIL_ATAN2_HPP
 
+#include <cmath>
+#include <type_traits>
+
 #include "../config.hpp"
 
 XFORM_NAMESPACE_BEGIN
 
 namespace detail {
+
+/// std::atan2(y, x) with the same special values, for the scalar functions. float: one std::atan
+/// of a ratio in [0, 1] in double, the octant reduced without branches and the result rounded once
+/// to float (see the top of this file): 0.50 ulp measured, 1 asserted, where glibc's atan2f is
+/// 1.36 ulp and twice the time. double, long double, and CUDA device code: std::atan2 itself.
+template <class T>
+XFORM_HD inline T atan2_by_atan(T y, T x) noexcept {
+#if !defined(__CUDA_ARCH__)
+    if constexpr (std::is_same_v<T, float>) {
+        constexpr double pi_2 = 0x1.921fb54442d18p+0, pi = 0x1.921fb54442d18p+1;  // to 2^-53: far below float's ulp
+        const double yd = static_cast<double>(y), xd = static_cast<double>(x);
+        const double ax = std::fabs(xd), ay = std::fabs(yd);
+        const bool swap = ay > ax;  // NaN: false, and the NaN reaches the quotient
+        const double num = swap ? ax : ay, den = swap ? ay : ax;
+        // equal magnitudes: both zero gives 0 (not 0 / 0), both infinite pi/4 (not inf / inf)
+        const double r = std::atan(num == den ? (num > 0.0 ? 1.0 : 0.0) : num / den);
+        const bool neg_x = std::signbit(xd);
+        const double base = swap ? pi_2 : (neg_x ? pi : 0.0);
+        return static_cast<float>(std::copysign(base + (swap != neg_x ? -r : r), yd));
+    } else {
+        return std::atan2(y, x);
+    }
+#else
+    return std::atan2(y, x);
+#endif
+}
 
 /// atan2(y, x) for y >= 0, x >= 0 finite, not both zero, y + x finite; no branches. At most
 /// 1.71 ulp measured (see the top of this file; 2 asserted). Exact at the octant edges:
