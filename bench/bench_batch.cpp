@@ -21,7 +21,8 @@
 //   exp_mat3s             mat3s_from_rotation_vectors(in, out)   out[i] = mat3_cast(angleAxis(|r|, r / |r|))
 //   log_quats             rotation_vectors(quats, out)           out[i] = axis(q) * angle(q)
 //   log_mat3s             rotation_vectors(mats, out)            q = quat_cast(R), w >= 0; out[i] = axis(q) * angle(q)
-//   (the last six float only: xform's double overloads are the scalar functions in a loop)
+//   slerp                 slerps(a, b, t, out, n), one t         out[i] = slerp(a[i], b[i], t)
+//   (the last seven float only: xform's double overloads are the scalar functions in a loop)
 //
 // Sizes. `_1k`: 1024 elements per call, L1-resident, in the harness's scheme (bench_common.hpp):
 // a pool of pool_blocks() blocks of 1024 inputs (one matrix or quaternion per block for the ops
@@ -116,6 +117,7 @@ XFORM_BENCH_BATCH_OP(batch_exp_quats_1k, B::exp_quats(a, o, n))
 XFORM_BENCH_BATCH_OP(batch_exp_mat3s_1k, B::exp_mat3s(a, o, n))
 XFORM_BENCH_BATCH_OP(batch_log_quats_1k, B::log_quats(a, o, n))
 XFORM_BENCH_BATCH_OP(batch_log_mat3s_1k, B::log_mat3s(a, o, n))
+XFORM_BENCH_BATCH_OP(batch_slerp_1k, B::slerps(a, b, m, o, n))
 #undef XFORM_BENCH_BATCH_OP_FD
 #undef XFORM_BENCH_BATCH_OP
 
@@ -184,6 +186,8 @@ auto convert(const Pod& p) {
 }
 /// A generator of no operand.
 inline no_arg gen_none(rng&) noexcept { return {}; }
+/// An interpolation parameter uniform in (0, 1).
+inline par gen_param(rng& r) noexcept { return {f(r.uniform(0, 1))}; }
 
 inline void check_item(checksum& c, const v3& v) { check_add(c, v); }
 inline void check_item(checksum& c, const v4& v) { check_add(c, v); }
@@ -502,6 +506,12 @@ void register_batch() {
     add(ops::batch_log_mat3s_1k::name, name, [](benchmark::State& st) {
         run_batch_1k<ops::batch_log_mat3s_1k, float>(st, ops::batch_log_mat3s_1k::name, gen_none, gen_rotation_mat3, gen_none,
                                                      out_of<BF::Vec3>{});
+    });
+    // slerp of independent uniform unit quaternion pairs (either sign of the dot: both libraries
+    // take the short path), one parameter uniform in (0, 1) per block of 1024 pairs.
+    add(ops::batch_slerp_1k::name, name, [](benchmark::State& st) {
+        run_batch_1k<ops::batch_slerp_1k, float>(st, ops::batch_slerp_1k::name, gen_param, gen_unit_quat, gen_unit_quat,
+                                                 out_of<BF::Quat>{});
     });
 }
 

@@ -78,6 +78,7 @@ struct m4 { float c[4][4]; };           // c[column][row]
 struct rv3 { float x, y, z; };          // a rotation vector: axis * angle (radians)
 struct ang { float a; };                // an angle (radians)
 struct e3 { float a, b, c; };           // Euler angles (first, second, third) in sequence order
+struct par { float t; };                // an interpolation parameter
 /// A rotation matrix handed to each library's Euler extraction in the type that function takes:
 /// xform's euler_from_mat3 a mat3, GLM's extractEulerAngle* a mat4 (the rotation, with last row
 /// and column (0, 0, 0, 1)). The same values either way.

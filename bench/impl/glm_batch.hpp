@@ -43,6 +43,7 @@ struct batch : convert<T> {
     using convert<T>::from;  // the conversions (impl/glm.hpp)
     using convert<T>::pod;
     static Euler from(const e3& p) noexcept { return Euler(p.a, p.b, p.c); }
+    static T from(const par& p) noexcept { return static_cast<T>(p.t); }
 
     // ---- the loops a GLM user writes ----
     XFORM_BENCH_INLINE static void transform_points(const Mat4& m, const Vec3* in, Vec3* out, std::size_t n) noexcept {
@@ -112,6 +113,9 @@ struct batch : convert<T> {
             if (q.w < T(0)) q = -q;
             out[i] = glm::axis(q) * glm::angle(q);
         }
+    }
+    XFORM_BENCH_INLINE static void slerps(const Quat* a, const Quat* b, T t, Quat* out, std::size_t n) noexcept {
+        for (std::size_t i = 0; i < n; ++i) out[i] = glm::slerp(a[i], b[i], t);
     }
 };
 

@@ -25,6 +25,7 @@ struct batch : convert<T> {
     using convert<T>::from;  // the conversions (impl/xform.hpp)
     using convert<T>::pod;
     static Euler from(const e3& p) noexcept { return {p.a, p.b, p.c}; }
+    static T from(const par& p) noexcept { return static_cast<T>(p.t); }
 
     // ---- the batch ops: one call each ----
     XFORM_BENCH_INLINE static void transform_points(const Mat4& m, const Vec3* in, Vec3* out, std::size_t n) noexcept {
@@ -74,6 +75,10 @@ struct batch : convert<T> {
     }
     XFORM_BENCH_INLINE static void log_quats(const Quat* in, Vec3* out, std::size_t n) noexcept { xform::rotation_vectors(in, out, n); }
     XFORM_BENCH_INLINE static void log_mat3s(const Mat3* in, Vec3* out, std::size_t n) noexcept { xform::rotation_vectors(in, out, n); }
+    /// One parameter for the whole block (blending two poses by one weight).
+    XFORM_BENCH_INLINE static void slerps(const Quat* a, const Quat* b, T t, Quat* out, std::size_t n) noexcept {
+        xform::slerps(a, b, t, out, n);
+    }
 };
 
 } // namespace bench::impl

@@ -14,8 +14,9 @@
 //      to_quats              out[i] = to_quat(in[i])                 (rotation.hpp)
 //      multiply              out[i] = a[i] * b[i], or a * b[i]       (mat.hpp)
 //      euler_to_mat3s, euler_to_quats, quats_from_rotation_vectors, mat3s_from_rotation_vectors,
-//      rotation_vectors (the log, of quaternions or matrices):
-//                            the scalar functions of euler.hpp and rotation.hpp (see below)
+//      rotation_vectors (the log, of quaternions or matrices), slerps:
+//                            the scalar functions of euler.hpp, rotation.hpp and
+//                            interpolate.hpp (see below)
 //    bit for bit where the compiler cannot fuse multiply-adds, and within FMA contraction
 //    (a few eps of the sum of the absolute products) where it can: the two call sites may be
 //    contracted differently. So the accuracy, and the result on NaN, infinity and degenerate
@@ -33,10 +34,12 @@
 //  - Except the trigonometric kernels (float): euler_to_mat3s, euler_to_quats,
 //    quats_from_rotation_vectors and mat3s_from_rotation_vectors compute their sines and cosines
 //    with a vectorized polynomial (detail/sincos.hpp, at most 1.56 ulp) instead of std::sin and
-//    std::cos, and rotation_vectors its arc tangent (detail/atan2.hpp, at most 1.71 ulp) instead
-//    of std::atan2, so they agree with euler_to_mat3, euler_to_quat, quat_from_rotation_vector,
-//    mat3_from_rotation_vector and rotation_vector within a few eps (stated at each), not bitwise; their double
-//    overloads are the scalar functions in a loop. Their out must not overlap in.
+//    std::cos, rotation_vectors its arc tangent (detail/atan2.hpp, at most 1.71 ulp) instead of
+//    the scalar functions' atan2, and slerps both, so they agree with euler_to_mat3,
+//    euler_to_quat, quat_from_rotation_vector, mat3_from_rotation_vector, rotation_vector and
+//    slerp within a few eps (stated at each), not bitwise; their double overloads are the scalar
+//    functions in a loop. Their out must not overlap in, except slerps' (out == q0 or out == q1
+//    allowed).
 //
 // C++20: each function has a std::span overload (declared where the library has std::span,
 // `__cpp_lib_span`) that returns false and writes nothing when an output span is shorter than
@@ -68,6 +71,7 @@
 #include "detail/simd.hpp"
 #include "detail/sincos.hpp"
 #include "euler.hpp"
+#include "interpolate.hpp"
 #include "mat.hpp"
 #include "quat.hpp"
 #include "rotation.hpp"
@@ -753,6 +757,97 @@ XFORM_VECTORIZE XFORM_HD inline void mat3s_from_rotation_vectors(const vec3<T>* 
     for (std::size_t i = 0; i < n; ++i) out[i] = mat3_from_rotation_vector(in[i]);
 }
 
+// ---- slerp (sines and arc tangent batched) --------------------------------------------------
+
+namespace detail {
+// One block of slerps: slerp(q0, q1, t) per element (interpolate.hpp), with the same operations
+// in the same order: p = -q1 where q0 . q1 < 0, omega = 2 atan2(|q0 - p|, |q0 + p|) by
+// atan2_q1_kernel, the sines of omega, (1 - t) omega and t omega by sincos_inplace, the weights
+// (1 - t, t where omega == 0), q0 w0 + p w1. q0 and p are copied to local streams first, so out
+// may equal q0 or q1 (in place), and an element off the fast path (|q0 + p|^2 under- or
+// overflowing, |q0 - p|^2 underflowing while q0 != p, NaN or infinite q: the norms' rescaled
+// paths) is then computed by slerp itself from those copies.
+XFORM_VECTORIZE inline void slerp_block(const quat<float>* q0, const quat<float>* q1, const float* t, quat<float>* out,
+                                        std::size_t n) noexcept {
+    constexpr std::size_t B = batch_quat_block;
+    float a[4][B], p[4][B], s[3][B], c[3][B], rare[B];  // s: the sines' arguments, then the sines
+    for (std::size_t i = 0; i < n; ++i) {
+        const float ax = q0[i].x, ay = q0[i].y, az = q0[i].z, aw = q0[i].w;
+        const float sg = ax * q1[i].x + ay * q1[i].y + az * q1[i].z + aw * q1[i].w < 0.0f ? -1.0f : 1.0f;  // dot's order
+        const float px = sg * q1[i].x, py = sg * q1[i].y, pz = sg * q1[i].z, pw = sg * q1[i].w;  // exact: -q1 or q1
+        const float dx = ax - px, dy = ay - py, dz = az - pz, dw = aw - pw;
+        const float ex = ax + px, ey = ay + py, ez = az + pz, ew = aw + pw;
+        const float d2 = dx * dx + dy * dy + dz * dz + dw * dw, e2 = ex * ex + ey * ey + ez * ez + ew * ew;
+        const int same = static_cast<int>(dx == 0.0f) & static_cast<int>(dy == 0.0f) & static_cast<int>(dz == 0.0f) &
+                         static_cast<int>(dw == 0.0f);
+        rare[i] = static_cast<float>(static_cast<int>(!sq_norm_safe(e2)) | static_cast<int>(!(static_cast<int>(sq_norm_safe(d2)) | same)));
+        a[0][i] = ax, a[1][i] = ay, a[2][i] = az, a[3][i] = aw;
+        p[0][i] = px, p[1][i] = py, p[2][i] = pz, p[3][i] = pw;
+        s[0][i] = d2, c[0][i] = e2;
+    }
+    for (std::size_t i = 0; i < n; ++i) s[0][i] = std::sqrt(s[0][i]), c[0][i] = std::sqrt(c[0][i]);  // |q0 - p|, |q0 + p|
+    for (std::size_t i = 0; i < n; ++i) {
+        const float omega = 2.0f * atan2_q1_kernel(s[0][i], c[0][i]);
+        s[0][i] = omega, s[1][i] = (1.0f - t[i]) * omega, s[2][i] = t[i] * omega;
+    }
+    for (int k = 0; k < 3; ++k) sincos_inplace(s[k], c[k], n);
+    std::uint32_t any_rare = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const bool lin = s[0][i] == 0.0f;  // omega == 0: the linear blend
+        const float w0 = lin ? 1.0f - t[i] : s[1][i] / s[0][i], w1 = lin ? t[i] : s[2][i] / s[0][i];
+        // q0 * w0 + p * w1 as slerp's quat operators: the products in statements of their own,
+        // which Clang does not contract into the sums (as it does not across the operator calls)
+        const float ux = a[0][i] * w0, uy = a[1][i] * w0, uz = a[2][i] * w0, uw = a[3][i] * w0;
+        const float vx = p[0][i] * w1, vy = p[1][i] * w1, vz = p[2][i] * w1, vw = p[3][i] * w1;
+        out[i] = quat<float>::from_xyzw(ux + vx, uy + vy, uz + vz, uw + vw);
+        any_rare |= static_cast<std::uint32_t>(rare[i] != 0.0f);
+    }
+    if (any_rare != 0)
+        for (std::size_t i = 0; i < n; ++i)
+            if (rare[i] != 0.0f)
+                out[i] = slerp(quat<float>::from_xyzw(a[0][i], a[1][i], a[2][i], a[3][i]),
+                               quat<float>::from_xyzw(p[0][i], p[1][i], p[2][i], p[3][i]), t[i]);
+}
+} // namespace detail
+
+/// out[i] = slerp(q0[i], q1[i], t[i]) for i < n (interpolate.hpp: the shortest path, constant
+/// angular speed, t outside [0, 1] extrapolating). float: the 4D angle by the vectorized arc
+/// tangent (detail/atan2.hpp) and the three sines by the vectorized sine (detail/sincos.hpp),
+/// in blocks of detail::batch_quat_block. Accuracy (tests/test_batch_slerp.cpp): components
+/// within 4 eps of a long double slerp and of the scalar function for t in [0, 1]; exactly q0 at
+/// t = 0 and the (possibly negated) q1 at t = 1, as slerp. An element whose norms leave the
+/// fast path (zero, tiny, huge, NaN or infinite quaternions) is computed by slerp itself, so
+/// the edges are its edges (NaN in gives NaN out, element by element). double, and CUDA device
+/// code: the scalar function in a loop. out may equal q0 or q1 exactly (in place); no other
+/// overlap, and t must not overlap out. n == 0 does nothing.
+template <class T>
+XFORM_HD inline void slerps(const quat<T>* q0, const quat<T>* q1, const T* t, quat<T>* out, std::size_t n) noexcept {
+#if !defined(__CUDA_ARCH__)
+    if constexpr (std::is_same_v<T, float>) {
+        constexpr std::size_t B = detail::batch_quat_block;
+        for (std::size_t i = 0; i < n; i += B) detail::slerp_block(q0 + i, q1 + i, t + i, out + i, n - i < B ? n - i : B);
+        return;
+    }
+#endif
+    for (std::size_t i = 0; i < n; ++i) out[i] = slerp(q0[i], q1[i], t[i]);
+}
+
+/// out[i] = slerp(q0[i], q1[i], t) for i < n: one parameter for every pair (blending two poses
+/// by one weight). As slerps with an array of parameters, each equal to t.
+template <class T>
+XFORM_HD inline void slerps(const quat<T>* q0, const quat<T>* q1, type_identity_t<T> t, quat<T>* out, std::size_t n) noexcept {
+#if !defined(__CUDA_ARCH__)
+    if constexpr (std::is_same_v<T, float>) {
+        constexpr std::size_t B = detail::batch_quat_block;
+        float tb[B];
+        for (std::size_t i = 0; i < B; ++i) tb[i] = t;
+        for (std::size_t i = 0; i < n; i += B) detail::slerp_block(q0 + i, q1 + i, tb, out + i, n - i < B ? n - i : B);
+        return;
+    }
+#endif
+    for (std::size_t i = 0; i < n; ++i) out[i] = slerp(q0[i], q1[i], t);
+}
+
 // ---- matrix products -------------------------------------------------------------------------
 
 /// out[i] = a[i] * b[i] for i < n (b[i] applies first). out may equal a or b exactly (in
@@ -927,6 +1022,25 @@ template <class T>
     rotation_vectors(in.data(), out.data(), in.size());
     return true;
 }
+/// slerps over spans (T from out); false (nothing written) unless q0, q1 and t have one length
+/// and out is at least that long.
+template <class T>
+[[nodiscard]] XFORM_HD inline bool slerps(std::span<const quat<type_identity_t<T>>> q0, std::span<const quat<type_identity_t<T>>> q1,
+                                          std::span<const type_identity_t<T>> t, std::span<quat<T>> out) noexcept {
+    if (q1.size() != q0.size() || t.size() != q0.size() || out.size() < q0.size()) return false;
+    slerps(q0.data(), q1.data(), t.data(), out.data(), q0.size());
+    return true;
+}
+/// slerps with one parameter over spans (T from out); false (nothing written) unless q0 and q1
+/// have one length and out is at least that long.
+template <class T>
+[[nodiscard]] XFORM_HD inline bool slerps(std::span<const quat<type_identity_t<T>>> q0, std::span<const quat<type_identity_t<T>>> q1,
+                                          type_identity_t<T> t, std::span<quat<T>> out) noexcept {
+    if (q1.size() != q0.size() || out.size() < q0.size()) return false;
+    slerps(q0.data(), q1.data(), t, out.data(), q0.size());
+    return true;
+}
+
 /// quats_from_rotation_vectors over spans (T from out); false (nothing written) when
 /// out.size() < in.size().
 template <class T>
