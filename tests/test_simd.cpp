@@ -384,6 +384,79 @@ TEST(Simd, QuatRotateIsBitwiseTheScalarRotate) {
 #endif
 }
 
+// The affine-inverse kernel: bitwise the scalar path (the rows of L^-1 as cross products over
+// det, -(L^-1 t)) where the target cannot fuse; where it can, each entry within 4 eps of the
+// magnitudes it is computed from (the cross product's two terms over |det|, det's own terms
+// passed on, and for the translation the terms of L^-1 t), as the scalar path is contracted at its
+// own call site. The last row of m is never read: every entry of it in turn NaN, infinite or
+// subnormal leaves the result unchanged. Random affine transforms (well and badly conditioned),
+// arbitrary matrices, and every entry in turn special.
+TEST(Simd, AffineInverseMatchesTheScalarPath) {
+    SCOPED_TRACE(xt::seed_trace());
+    xt::rng r(12);
+    int differing = 0;
+    const auto scale_of = [](const m4& m) {
+        // |a b| + |c d| of each cross product component, rows (c1 x c2, c2 x c0, c0 x c1)
+        ld cs[3][3], li[3][3];
+        const int pair[3][2] = {{1, 2}, {2, 0}, {0, 1}};
+        for (int k = 0; k < 3; ++k) {
+            const xform::vec4f& a = m[pair[k][0]];
+            const xform::vec4f& b = m[pair[k][1]];
+            const ld ax = static_cast<ld>(a.x), ay = static_cast<ld>(a.y), az = static_cast<ld>(a.z);
+            const ld bx = static_cast<ld>(b.x), by = static_cast<ld>(b.y), bz = static_cast<ld>(b.z);
+            cs[k][0] = std::fabs(ay * bz) + std::fabs(az * by);
+            cs[k][1] = std::fabs(az * bx) + std::fabs(ax * bz);
+            cs[k][2] = std::fabs(ax * by) + std::fabs(ay * bx);
+            li[k][0] = ay * bz - az * by, li[k][1] = az * bx - ax * bz, li[k][2] = ax * by - ay * bx;
+        }
+        const ld det = static_cast<ld>(m[0].x) * li[0][0] + static_cast<ld>(m[0].y) * li[0][1] + static_cast<ld>(m[0].z) * li[0][2];
+        const ld dscale = std::fabs(static_cast<ld>(m[0].x)) * cs[0][0] + std::fabs(static_cast<ld>(m[0].y)) * cs[0][1] +
+                          std::fabs(static_cast<ld>(m[0].z)) * cs[0][2];
+        m4 sc = m4::zero();
+        for (int k = 0; k < 3; ++k)      // row k of L^-1
+            for (int j = 0; j < 3; ++j)  // column j
+                sc[j][k] = static_cast<float>((cs[k][j] + std::fabs(li[k][j]) * dscale / std::fabs(det)) / std::fabs(det));
+        for (int k = 0; k < 3; ++k) {
+            ld t = 0;
+            for (int j = 0; j < 3; ++j)
+                t += (static_cast<ld>(sc[j][k]) + std::fabs(li[k][j] / det)) * std::fabs(static_cast<ld>(m[3][j]));
+            sc[3][k] = static_cast<float>(t);
+        }
+        return sc;
+    };
+    const auto check = [&](const m4& m) {
+        const m4 s = xform::detail::affine_inverse_simd(m), ref = xform::detail::affine_inverse_scalar(m);
+        const m4 sc = scale_of(m);
+        EXPECT_TRUE(edge_match(s.data(), ref.data(), sc.data(), 16, 4));
+        differing += same_bits(s.data(), ref.data(), 16) ? 0 : 1;
+        m4 bottom = m;  // the last row is not read
+        for (const float sp : {kNan, kInf, kSub})
+            for (int c = 0; c < 4; ++c) {
+                bottom[c].w = sp;
+                const m4 sb = xform::detail::affine_inverse_simd(bottom);
+                ASSERT_TRUE(same_bits(sb.data(), s.data(), 16)) << "the last row changed the result (column " << c << ")";
+                bottom[c].w = m[c].w;
+            }
+    };
+    for (int i = 0; i < 20000; ++i) {
+        m4 m = random_m4(r);
+        for (int c = 0; c < 3; ++c) m[c].w = 0.0f;
+        m[3] = v4(static_cast<float>(r.uniform(-100, 100)), static_cast<float>(r.uniform(-100, 100)),
+                  static_cast<float>(r.uniform(-100, 100)), 1.0f);
+        if (i % 3 == 1) m[2] = m[0] + m[1] * 0.999f + v4(1e-3f, 0, 0, 0);  // badly conditioned
+        check(m);
+        if (i % 4 == 0) check(random_m4(r));  // not affine: the same formula on the top three rows
+    }
+    for_each_edge_matrix(r, check);
+    const m4 m = random_m4(r), p = xform::affine_inverse(m), ps = xform::detail::affine_inverse_simd(m);
+    EXPECT_TRUE(same_bits(p.data(), ps.data(), 16)) << "affine_inverse takes the kernel";
+    std::printf("[measured] simd affine inverse (%s): differs from the scalar path in %d of the cases\n", xform::simd_level_name,
+                differing);
+    if (!xt::kMayFuse) {
+        EXPECT_EQ(differing, 0);
+    }
+}
+
 // The rigid-inverse kernel: R^T copied exactly (bitwise, whatever the entries: NaN, infinities,
 // signed zeros) with a 0 last row, -(R^T t) equal to the scalar path up to FMA contraction
 // (bitwise where the target cannot fuse), the corner 1, on random rigid transforms and on

@@ -101,6 +101,22 @@ XFORM_INLINE mat4<float> rigid_inverse_simd(const mat4<float>& m) noexcept {
 }
 #endif
 
+// The scalar reference of affine_inverse, always compiled; the SSE kernel of detail/simd_mat4.hpp
+// computes the same (tests/test_simd.cpp compares them).
+template <class T>
+XFORM_HD constexpr mat4<T> affine_inverse_scalar(const mat4<T>& m) noexcept {
+    const mat3<T> li = inverse(linear_part(m));
+    const vec3<T> t = -(li * m[3].xyz());
+    return {vec4<T>(li[0], 0), vec4<T>(li[1], 0), vec4<T>(li[2], 0), vec4<T>(t, 1)};
+}
+#if XFORM_SIMD_X86
+XFORM_INLINE mat4<float> affine_inverse_simd(const mat4<float>& m) noexcept {
+    mat4<float> r(uninit);
+    simd::mat4_affine_inverse(m.data(), r.data());
+    return r;
+}
+#endif
+
 // Frobenius norm of a matrix whose entries are at most about 1 in magnitude (no scaling needed).
 template <class M>
 XFORM_HD inline typename M::value_type frobenius_unscaled(const M& m) noexcept {
@@ -203,10 +219,12 @@ template <class T>
 /// Inverse of an affine 4x4 transform [L t; 0 1]: [L^-1, -L^-1 t; 0 1]. Assumes the last row is
 /// (0, 0, 0, 1) (it is not read); a singular L as for the 3x3 inverse.
 template <class T>
-[[nodiscard]] XFORM_HD constexpr mat4<T> affine_inverse(const mat4<T>& m) noexcept {
-    const mat3<T> li = inverse(linear_part(m));
-    const vec3<T> t = -(li * m[3].xyz());
-    return {vec4<T>(li[0], 0), vec4<T>(li[1], 0), vec4<T>(li[2], 0), vec4<T>(t, 1)};
+[[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat4<T> affine_inverse(const mat4<T>& m) noexcept {
+#if XFORM_SIMD_X86
+    if constexpr (std::is_same_v<T, float>)
+        if (!XFORM_IS_CONSTANT_EVALUATED()) return detail::affine_inverse_simd(m);
+#endif
+    return detail::affine_inverse_scalar(m);
 }
 
 /// Inverse of a rigid 4x4 transform [R t; 0 1] with R a rotation: [R^T, -R^T t; 0 1]. Exact

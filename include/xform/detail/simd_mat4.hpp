@@ -238,6 +238,37 @@ XFORM_INLINE void mat4_inverse(const float* m, float* out) noexcept {
 #endif
 }
 
+/// out = the affine inverse of m, [L^-1, -L^-1 t; 0 1], as inverse.hpp's affine_inverse: the rows
+/// of L^-1 as the cross products (c1 x c2, c2 x c0, c0 x c1), each a.yzx b.zxy - a.zxy b.yzx as
+/// the scalar cross, det = (c0.x r0.x + c0.y r0.y) + c0.z r0.z, one division, the rows scaled and
+/// transposed into columns (lane 3 from a zero row), then -((l0 tx + l1 ty) + l2 tz) with lane 3
+/// set to 1: each product and sum its own operation, as the scalar path's. The last row of m is
+/// not read into any result lane (its lanes are computed and dropped).
+XFORM_INLINE void mat4_affine_inverse(const float* m, float* out) noexcept {
+    const __m128 c0 = _mm_loadu_ps(m), c1 = _mm_loadu_ps(m + 4), c2 = _mm_loadu_ps(m + 8), c3 = _mm_loadu_ps(m + 12);
+    const auto yzx = [](__m128 v) { return _mm_shuffle_ps(v, v, _MM_SHUFFLE(3, 0, 2, 1)); };
+    const auto zxy = [](__m128 v) { return _mm_shuffle_ps(v, v, _MM_SHUFFLE(3, 1, 0, 2)); };
+    const auto cross = [&](__m128 a, __m128 b) { return _mm_sub_ps(_mm_mul_ps(yzx(a), zxy(b)), _mm_mul_ps(zxy(a), yzx(b))); };
+    const __m128 r0 = cross(c1, c2), r1 = cross(c2, c0), r2 = cross(c0, c1);
+    const __m128 p = _mm_mul_ps(c0, r0);
+    const __m128 det = _mm_add_ss(_mm_add_ss(p, _mm_shuffle_ps(p, p, _MM_SHUFFLE(1, 1, 1, 1))), _mm_movehl_ps(p, p));
+    const __m128 inv = _mm_div_ss(_mm_set_ss(1.0f), det);
+    const __m128 inv4 = _mm_shuffle_ps(inv, inv, _MM_SHUFFLE(0, 0, 0, 0));
+    const __m128 s0 = _mm_mul_ps(r0, inv4), s1 = _mm_mul_ps(r1, inv4), s2 = _mm_mul_ps(r2, inv4);  // rows of L^-1
+    const __m128 zero = _mm_setzero_ps();
+    const __m128 t0 = _mm_unpacklo_ps(s0, s1), t1 = _mm_unpacklo_ps(s2, zero);  // (s0x s1x s0y s1y), (s2x 0 s2y 0)
+    const __m128 t2 = _mm_unpackhi_ps(s0, s1), t3 = _mm_unpackhi_ps(s2, zero);  // (s0z s1z . .), (s2z 0 . 0)
+    const __m128 l0 = _mm_movelh_ps(t0, t1), l1 = _mm_movehl_ps(t1, t0), l2 = _mm_movelh_ps(t2, t3);  // columns, lane 3: 0
+    const __m128 u = _mm_add_ps(_mm_add_ps(_mm_mul_ps(l0, _mm_shuffle_ps(c3, c3, 0x00)), _mm_mul_ps(l1, _mm_shuffle_ps(c3, c3, 0x55))),
+                                _mm_mul_ps(l2, _mm_shuffle_ps(c3, c3, 0xaa)));  // L^-1 t (lane 3: 0 or NaN)
+    const __m128 xyz = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
+    const __m128 t = _mm_or_ps(_mm_and_ps(_mm_xor_ps(u, _mm_set1_ps(-0.0f)), xyz), _mm_set_ps(1.0f, 0.0f, 0.0f, 0.0f));
+    _mm_storeu_ps(out, l0);
+    _mm_storeu_ps(out + 4, l1);
+    _mm_storeu_ps(out + 8, l2);
+    _mm_storeu_ps(out + 12, t);
+}
+
 /// out = the rigid inverse of m, (R^T, -R^T t), as inverse.hpp's rigid_inverse: the 4x4 transpose
 /// of m's columns by unpacks and moves (R^T's columns with t's components in lane 3, cleared),
 /// then -(R^T t) as ((r0 tx + r1 ty) + r2 tz) negated, each product and sum its own operation as
