@@ -1033,7 +1033,11 @@ TYPED_TEST(Se3, BracketIsAntisymmetricAndSatisfiesTheJacobiIdentity) {
     record_measured(std::string("|[a, b] + [b, a]| / (|a| |b|), ") + type_name<T>(), ws.err);
     record_measured(std::string("|Jacobi sum| / (|a| |b| |c|), ") + type_name<T>(), wj.err);
     record_measured(std::string("|[a, a]| / |a|^2, ") + type_name<T>(), wa.err);
-    EXPECT_LE(ws.err, 1) << ws.where;    // measured 0 (exact with GCC's contraction too)
+    // Exact where nothing fuses (u x v is -(v x u) bit for bit). Where the compiler contracts, the
+    // two orders round different products (fma(u_y, v_z, -(u_z v_y)) against fma(v_y, u_z,
+    // -(v_z u_y))): eps/2 of a product per cross component, two crosses in rho: 2 eps of |a| |b|
+    // (measured 0 with GCC 12's contraction, 1.05 / 1.09 with Clang 16 -march=x86-64-v3).
+    EXPECT_LE(ws.err, xt::kMayFuse ? 2 : 0) << ws.where;
     EXPECT_LE(wa.err, 1) << wa.where;    // measured 0
     EXPECT_LE(wj.err, 3) << wj.where;    // measured 2.0 float, 2.1 double
 }
@@ -1136,7 +1140,7 @@ TYPED_TEST(Se3, BetweenIsTheInverseTimesAndComposesBack) {
     using T = TypeParam;
     SCOPED_TRACE(xt::seed_trace());
     xt::rng r(44);
-    worst_case wb, wc, wm;
+    worst_case wb, wc, wm, wr;
     for (int i = 0; i < 500; ++i) {
         const xform::rigid<T> a = random_rigid<T>(r), b = random_rigid<T>(r);
         const xform::rigid<T> d = xform::se3::between(a, b);
@@ -1144,8 +1148,12 @@ TYPED_TEST(Se3, BetweenIsTheInverseTimesAndComposesBack) {
         const ld scale = xt::length(la.t) + xt::length(lb.t);
         wb.add(rigid_err_eps(xt::inverse(la) * lb, d, scale), [&] { return str(i); });
         wc.add(rigid_err_eps(lb, a * d, scale), [&] { return str(i); });
-        // minus is the log of between (to the contraction of the two call sites)
-        wm.add(twist_err_eps(xt::to_ld(xform::se3::log(d)), xform::se3::minus(b, a)), [&] { return str(i); });
+        // minus is the log of between: both within kMinusVsRef of the long double log of a^-1 b, and
+        // equal where nothing fuses (to the contraction of the two call sites otherwise)
+        const ltwist ref = xt::se3_log_ld(xt::inverse(la) * lb);
+        const xform::twist<T> m = xform::se3::minus(b, a), l = xform::se3::log(d);
+        wr.add(std::fmax(twist_err_eps(ref, m, scale), twist_err_eps(ref, l, scale)), [&] { return str(i); });
+        wm.add(twist_err_eps(xt::to_ld(l), m, scale), [&] { return str(i); });
     }
     // not renormalized (a unit a assumed): a rotation 1e-3 off unit length in b stays so
     const xform::rigid<T> a{xt::from_ld<T>(r.unit_quat()), {1, 2, 3}};
@@ -1155,9 +1163,18 @@ TYPED_TEST(Se3, BetweenIsTheInverseTimesAndComposesBack) {
     record_measured(std::string("between(a, b) vs long double a^-1 b, ") + type_name<T>(), wb.err);
     record_measured(std::string("a * between(a, b) vs b, ") + type_name<T>(), wc.err);
     record_measured(std::string("minus(b, a) vs log(between(a, b)), ") + type_name<T>(), wm.err);
+    record_measured(std::string("minus(b, a) and log(between(a, b)) vs long double log(a^-1 b), ") + type_name<T>(), wr.err);
     EXPECT_LE(wb.err, 3) << wb.where;    // measured 2.1 float, 2.2 double
     EXPECT_LE(wc.err, 4.5) << wc.where;  // measured 3.7 float, 3.7 double
-    EXPECT_LE(wm.err, 2.5) << wm.where;  // measured 1.9 float, 1.9 double with GCC's contraction, 0 without
+    // Against long double, relative to max(1, |t_a| + |t_b|, |xi|): between's rounding (1.5 measured,
+    // 3 asserted above) passed through the log, plus the log's own (SE(3) log: 1.5 measured, 3
+    // asserted in tests/test_lie_accuracy.cpp); measured 1.65 / 1.91 (GCC -O3 -march=native), 1.73 /
+    // 2.31 (Clang -O2 -march=x86-64-v3), float / double.
+    constexpr ld kMinusVsRef = 4;
+    EXPECT_LE(wr.err, kMinusVsRef) << wr.where;
+    // The two call sites: bitwise where nothing fuses; where the compiler contracts, each within
+    // kMinusVsRef of the same reference (inlining decides the contraction: 0 to 3.7 seen).
+    EXPECT_LE(wm.err, xt::kMayFuse ? 2 * kMinusVsRef : 0) << wm.where;
 }
 
 // ---- zero, identity, NaN --------------------------------------------------------------------------
