@@ -7,10 +7,13 @@
 //    at unaligned addresses; the worst cases are printed ([measured]); and within kVsGlm of a
 //    glm::slerp loop on generic pairs (where GLM is right);
 //  - the end points: t == 0 gives q0 and t == 1 the (possibly negated) q1, bit for bit;
-//  - the edges are slerp's, bit for bit, in any block position: q0 == q1, q0 == -q1, zero, tiny
-//    and huge quaternions, NaN and infinite components; a NaN or infinite t gives NaN in that
-//    element as slerp does; none of them changes the other elements;
-//  - in place (out == q0, out == q1) gives the same bits as out of place; one parameter for
+//  - the edges off the fast path are slerp's, bit for bit, in any block position: both zero, tiny
+//    and huge quaternions, |q0 - p|^2 underflowing while q0 != p, NaN and infinite components; on
+//    the fast path q0 == +-q1 (the linear blend: bitwise where nothing fuses), one zero quaternion
+//    and neighbours one ulp apart are within kVsScalar of slerp, and a NaN or infinite t gives NaN
+//    in that element as slerp does; none of them changes the other elements;
+//  - in place (out == q0, out == q1) gives the same bits as out of place, fallback elements
+//    included; one parameter for
 //    every pair gives the bits of the array form; double is the scalar loop; n == 0 with null
 //    pointers; C++20: the span overloads.
 #include <algorithm>
@@ -64,6 +67,7 @@ ld err_eps(const std::array<ld, 4>& a, const std::array<ld, 4>& b) {
 
 bool same_bits(const quat<float>& a, const quat<float>& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 bool all_nan(const quat<float>& q) { return std::isnan(q.x) && std::isnan(q.y) && std::isnan(q.z) && std::isnan(q.w); }
+bool any_nan(const quat<float>& q) { return std::isnan(q.x) || std::isnan(q.y) || std::isnan(q.z) || std::isnan(q.w); }
 
 /// The long double slerp along the short path of the float inputs.
 xt::lquat slerp_ref(const quat<float>& q0, const quat<float>& q1, float t) {
@@ -174,28 +178,35 @@ TEST(BatchSlerp, EdgesAreTheScalarFunction) {
     const float big = std::numeric_limits<float>::max(), tiny = std::numeric_limits<float>::denorm_min();
     const quat<float> u = xform::normalize(quat<float>::from_xyzw(0.1f, -0.7f, 0.2f, 0.5f));
     const quat<float> v = xform::normalize(quat<float>::from_xyzw(-0.4f, 0.3f, 0.6f, 0.1f));
+    const quat<float> zero = quat<float>::from_xyzw(0, 0, 0, 0);
+    // rare: off the fast path, recomputed by slerp itself (bitwise); otherwise the fast path
+    // (NaN where slerp gives NaN, else within kVsScalar; the exactly equal pairs take the linear
+    // blend of both: bitwise where nothing fuses)
+    enum class path { rare, fast, blend };
     struct edge {
         quat<float> q0, q1;
         float t;
+        path how;
     };
     const std::vector<edge> edges = {
-        {u, u, 0.3f},  // the same: omega == 0, the linear blend
-        {u, -u, 0.3f},  // antipodal as 4-vectors: the same rotation, flipped to the same
-        {u, quat<float>::from_xyzw(0, 0, 0, 0), 0.4f},  // zero
-        {quat<float>::from_xyzw(0, 0, 0, 0), quat<float>::from_xyzw(0, 0, 0, 0), 0.5f},
-        {quat<float>::from_xyzw(tiny, 0, 0, 0), quat<float>::from_xyzw(0, tiny, 0, 0), 0.5f},  // tiny: norms underflow
-        {u, quat<float>::from_xyzw(u.x, u.y, u.z, std::nextafter(u.w, 1.0f)), 0.25f},         // one ulp apart: |q0 - p|^2 underflows
-        {quat<float>::from_xyzw(big, 0, 0, 0), quat<float>::from_xyzw(0, big, 0, 0), 0.5f},    // huge: norms overflow
-        {quat<float>::from_xyzw(1e30f, 0, 0, 1e30f), quat<float>::from_xyzw(0, 1e30f, 0, 1e30f), 0.7f},
-        {quat<float>::from_xyzw(nan, 0, 0, 1), v, 0.5f},
-        {u, quat<float>::from_xyzw(0, 0, nan, 1), 0.5f},
-        {quat<float>::from_xyzw(inf, 0, 0, 1), v, 0.5f},
-        {u, quat<float>::from_xyzw(0, 0, 0, -inf), 0.5f},
-        {u, v, nan},
-        {u, v, inf},
-        {u, v, -inf},
+        {u, u, 0.3f, path::blend},   // the same: omega == 0, the linear blend
+        {u, -u, 0.3f, path::blend},  // antipodal as 4-vectors: the same rotation, flipped to the same
+        {u, zero, 0.4f, path::fast},  // one zero: |q0 - p| = |q0 + p| = |u|, on the fast path
+        {zero, zero, 0.5f, path::rare},  // both zero: |q0 + p|^2 = 0
+        {quat<float>::from_xyzw(tiny, 0, 0, 0), quat<float>::from_xyzw(0, tiny, 0, 0), 0.5f, path::rare},  // norms underflow
+        // |q0 - p|^2 = 4e-60 underflows to 0 while q0 != p (the rescaled length in slerp)
+        {quat<float>::from_xyzw(1e-30f, 0.6f, 0, 0.8f), quat<float>::from_xyzw(3e-30f, 0.6f, 0, 0.8f), 0.7f, path::rare},
+        {u, quat<float>::from_xyzw(u.x, u.y, u.z, std::nextafter(u.w, 1.0f)), 0.25f, path::fast},  // one ulp apart
+        {quat<float>::from_xyzw(big, 0, 0, 0), quat<float>::from_xyzw(0, big, 0, 0), 0.5f, path::rare},  // norms overflow
+        {quat<float>::from_xyzw(1e30f, 0, 0, 1e30f), quat<float>::from_xyzw(0, 1e30f, 0, 1e30f), 0.7f, path::rare},
+        {quat<float>::from_xyzw(nan, 0, 0, 1), v, 0.5f, path::rare},
+        {u, quat<float>::from_xyzw(0, 0, nan, 1), 0.5f, path::rare},
+        {quat<float>::from_xyzw(inf, 0, 0, 1), v, 0.5f, path::rare},
+        {u, quat<float>::from_xyzw(0, 0, 0, -inf), 0.5f, path::rare},
+        {u, v, nan, path::fast},
+        {u, v, inf, path::fast},
+        {u, v, -inf, path::fast},
     };
-    xt::rng r(53);
     for (const std::size_t at : {std::size_t{0}, std::size_t{63}, std::size_t{64}, std::size_t{99}}) {
         for (const edge& e : edges) {
             pairs p = random_pairs(54, 100, 0, 1);
@@ -203,9 +214,15 @@ TEST(BatchSlerp, EdgesAreTheScalarFunction) {
             std::vector<quat<float>> out(100);
             xform::slerps(p.q0.data(), p.q1.data(), p.t.data(), out.data(), out.size());
             const quat<float> want = xform::slerp(e.q0, e.q1, e.t);
-            EXPECT_TRUE(same_bits(out[at], want) || (all_nan(out[at]) && all_nan(want)))
-                << "at " << at << ": (" << out[at].x << ", " << out[at].y << ", " << out[at].z << ", " << out[at].w << ") vs ("
-                << want.x << ", " << want.y << ", " << want.z << ", " << want.w << ")";
+            const bool bitwise = e.how == path::rare || (e.how == path::blend && !xt::kMayFuse);
+            const bool nans = all_nan(out[at]) && all_nan(want);
+            if (bitwise || any_nan(want)) {
+                EXPECT_TRUE(same_bits(out[at], want) || nans)
+                    << "at " << at << ": (" << out[at].x << ", " << out[at].y << ", " << out[at].z << ", " << out[at].w << ") vs ("
+                    << want.x << ", " << want.y << ", " << want.z << ", " << want.w << ")";
+            } else {
+                EXPECT_LE(err_eps(comps(out[at]), comps(want)), kVsScalar) << "at " << at;
+            }
             for (std::size_t i = 0; i < out.size(); ++i) {
                 if (i != at) {
                     EXPECT_LE(err_eps(comps(out[i]), comps(slerp_ref(p.q0[i], p.q1[i], p.t[i]))), kVsRef) << i;
@@ -221,23 +238,33 @@ TEST(BatchSlerp, EdgesAreTheScalarFunction) {
 }
 
 TEST(BatchSlerp, InPlaceAndOneParameter) {
-    const pairs p = random_pairs(55, 333, 0, 1);
+    pairs p = random_pairs(55, 333, 0, 1);
+    // a few elements on the fallback path (recomputed by slerp from the block's local copies)
+    p.q0[5] = quat<float>::from_xyzw(std::numeric_limits<float>::quiet_NaN(), 0, 0, 1);
+    p.q0[70] = quat<float>::from_xyzw(1e-30f, 0.6f, 0, 0.8f), p.q1[70] = quat<float>::from_xyzw(3e-30f, 0.6f, 0, 0.8f);
+    p.q1[200] = quat<float>::from_xyzw(std::numeric_limits<float>::max(), 0, 0, 0);
     std::vector<quat<float>> out(p.q0.size());
     xform::slerps(p.q0.data(), p.q1.data(), p.t.data(), out.data(), out.size());
     std::vector<quat<float>> a = p.q0, b = p.q1;
     xform::slerps(a.data(), p.q1.data(), p.t.data(), a.data(), a.size());  // out == q0
     xform::slerps(p.q0.data(), b.data(), p.t.data(), b.data(), b.size());  // out == q1
     for (std::size_t i = 0; i < out.size(); ++i) {
-        EXPECT_TRUE(same_bits(a[i], out[i])) << "out == q0, element " << i;
-        EXPECT_TRUE(same_bits(b[i], out[i])) << "out == q1, element " << i;
+        EXPECT_TRUE(same_bits(a[i], out[i]) || (all_nan(a[i]) && all_nan(out[i]))) << "out == q0, element " << i;
+        EXPECT_TRUE(same_bits(b[i], out[i]) || (all_nan(b[i]) && all_nan(out[i]))) << "out == q1, element " << i;
+    }
+    for (const std::size_t i : {std::size_t{5}, std::size_t{70}, std::size_t{200}}) {
+        const quat<float> want = xform::slerp(p.q0[i], p.q1[i], p.t[i]);
+        EXPECT_TRUE(same_bits(a[i], want) || (all_nan(a[i]) && all_nan(want))) << "fallback element " << i << " in place";
     }
     const std::vector<float> ts(p.q0.size(), 0.37f);
     std::vector<quat<float>> one(p.q0.size()), arr(p.q0.size());
     xform::slerps(p.q0.data(), p.q1.data(), 0.37f, one.data(), one.size());
     xform::slerps(p.q0.data(), p.q1.data(), ts.data(), arr.data(), arr.size());
     for (std::size_t i = 0; i < one.size(); ++i) {
-        EXPECT_TRUE(same_bits(one[i], arr[i])) << "one parameter, element " << i;
-        EXPECT_LE(err_eps(comps(one[i]), comps(slerp_ref(p.q0[i], p.q1[i], 0.37f))), kVsRef) << i;
+        EXPECT_TRUE(same_bits(one[i], arr[i]) || (all_nan(one[i]) && all_nan(arr[i]))) << "one parameter, element " << i;
+        if (i != 5 && i != 70 && i != 200) {
+            EXPECT_LE(err_eps(comps(one[i]), comps(slerp_ref(p.q0[i], p.q1[i], 0.37f))), kVsRef) << i;
+        }
     }
 }
 

@@ -342,9 +342,10 @@ XFORM_VECTORIZE inline bool log_quat_block(const quat<float>* in, vec3<float>* o
 /// out[i] = rotation_vector(in[i]) for i < n (rotation.hpp, the log map: the rotation vector of
 /// the rotation q, angle in [0, pi], q and -q alike, any scale). float: theta = 2 atan2(|v|, |w|)
 /// by a vectorized polynomial arc tangent (detail/atan2.hpp, at most 1.71 ulp measured) instead of
-/// std::atan2, in blocks of detail::batch_quat_block. Accuracy (tests/test_batch_trig.cpp, per
-/// component in eps of the angle): within 5 eps (measured 1.15) of the long double log and within
-/// 6 eps (measured 1.8) of the scalar function, bounds derived from the roundings. An element off the
+/// the scalar function's (atan2_by_atan), in blocks of detail::batch_quat_block. Accuracy
+/// (tests/test_batch_trig.cpp, per component in eps of the angle): within 5 eps (measured 1.15) of
+/// the long double log and within 6 eps (measured 1.8) of the scalar function, bounds derived from
+/// the roundings. An element off the
 /// fast path (w == 0, a squared norm that under- or overflows: zero, tiny, huge, NaN, infinite)
 /// is computed by the scalar function itself, so the edges are its edges (the identity gives 0,
 /// NaN gives NaN). double, and CUDA device code: the scalar function in a loop. out must not
@@ -816,8 +817,10 @@ XFORM_VECTORIZE inline void slerp_block(const quat<float>* q0, const quat<float>
 /// in blocks of detail::batch_quat_block. Accuracy (tests/test_batch_slerp.cpp): components
 /// within 4 eps of a long double slerp and of the scalar function for t in [0, 1]; exactly q0 at
 /// t = 0 and the (possibly negated) q1 at t = 1, as slerp. An element whose norms leave the
-/// fast path (zero, tiny, huge, NaN or infinite quaternions) is computed by slerp itself, so
-/// the edges are its edges (NaN in gives NaN out, element by element). double, and CUDA device
+/// fast path (both quaternions zero, tiny or huge, |q0 - p|^2 underflowing while q0 != p, NaN or
+/// infinite components) is computed by slerp itself, so those edges are its edges, bitwise (NaN
+/// in gives NaN out, element by element); one zero quaternion, and q0 == +-q1 (the linear
+/// blend), stay on the fast path, within the bound above. double, and CUDA device
 /// code: the scalar function in a loop. out may equal q0 or q1 exactly (in place); no other
 /// overlap, and t must not overlap out. n == 0 does nothing.
 template <class T>
