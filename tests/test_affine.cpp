@@ -415,12 +415,13 @@ TYPED_TEST(Affine, TranslateIsMTimesTranslation) {
         const xform::vec3<T> t = random_vec3<T>(r, -10, 10);
         // Column 3 is ((m0 tx + m1 ty) + m2 tz) + m3 either way, the product's own order and
         // contraction on one side (its SIMD kernel where it runs), translate's on the other: equal
-        // where nothing fuses, else within 2 eps of the terms' magnitudes (a sum that cancels keeps
-        // only those); columns 0-2 are m's (times 1 plus exact zeros) both ways.
+        // where nothing fuses; else each side, fused or not, is within 4 roundings of eps/2 of the
+        // terms' magnitude S (the 4-term sum's bound), so the two are within 4 eps of S (a sum that
+        // cancels keeps only that); columns 0-2 are m's (times 1 plus exact zeros) both ways.
         xform::mat4<T> scale = xform::mat4<T>::zero();
         for (int c = 0; c < 3; ++c) scale[c] = xform::cwise_abs(m[c]);
         scale[3] = xform::cwise_abs(m[0]) * std::fabs(t.x) + xform::cwise_abs(m[1]) * std::fabs(t.y) + xform::cwise_abs(m[2]) * std::fabs(t.z) + xform::cwise_abs(m[3]);
-        XT_EXPECT_EQ_UP_TO_FMA(T, xform::translate(m, t), m * xform::translation(t), scale, 2);
+        XT_EXPECT_EQ_UP_TO_FMA(T, xform::translate(m, t), m * xform::translation(t), scale, 4);
     }
 }
 TYPED_TEST(Affine, ScaleIsMTimesScaling) {

@@ -1166,14 +1166,16 @@ TYPED_TEST(Se3, BetweenIsTheInverseTimesAndComposesBack) {
     record_measured(std::string("minus(b, a) and log(between(a, b)) vs long double log(a^-1 b), ") + type_name<T>(), wr.err);
     EXPECT_LE(wb.err, 3) << wb.where;    // measured 2.1 float, 2.2 double
     EXPECT_LE(wc.err, 4.5) << wc.where;  // measured 3.7 float, 3.7 double
-    // Against long double, relative to max(1, |t_a| + |t_b|, |xi|): between's rounding (1.5 measured,
-    // 3 asserted above) passed through the log, plus the log's own (SE(3) log: 1.5 measured, 3
-    // asserted in tests/test_lie_accuracy.cpp); measured 1.65 / 1.91 (GCC -O3 -march=native), 1.73 /
-    // 2.31 (Clang -O2 -march=x86-64-v3), float / double.
-    constexpr ld kMinusVsRef = 4;
+    // Against long double, relative to max(1, |t_a| + |t_b|, |xi|): between's rounding (3 asserted
+    // above) passed through the log (its sensitivity to the transform, relative to that scale, at
+    // most 1 for rotation angles below pi), plus the log's own (SE(3) log: 3 asserted in
+    // tests/test_lie_accuracy.cpp): 6. Measured 1.65 / 1.91 (GCC -O3 -march=native), 1.73 / 2.31
+    // (Clang -O2 -march=x86-64-v3), float / double.
+    constexpr ld kMinusVsRef = 6;
     EXPECT_LE(wr.err, kMinusVsRef) << wr.where;
-    // The two call sites: bitwise where nothing fuses; where the compiler contracts, each within
-    // kMinusVsRef of the same reference (inlining decides the contraction: 0 to 3.7 seen).
+    // The two call sites: bitwise where nothing fuses. Where the compiler contracts, each is within
+    // kMinusVsRef of the same reference, so within twice that of each other (implied by the check
+    // above; inlining decides the contraction: 0 to 3.7 seen).
     EXPECT_LE(wm.err, xt::kMayFuse ? 2 * kMinusVsRef : 0) << wm.where;
 }
 

@@ -10,6 +10,7 @@
 // be contracted otherwise (Clang contracts only within one expression) and the bound is stated in
 // eps of the summed magnitudes (XT_EXPECT_EQ_UP_TO_FMA). GCC 12 at -O2 with FMA contracts the
 // scalar path exactly as the kernels fuse: there the count of differing results is 0 (printed).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -395,6 +396,7 @@ TEST(Simd, AffineInverseMatchesTheScalarPath) {
     SCOPED_TRACE(xt::seed_trace());
     xt::rng r(12);
     int differing = 0;
+    ld worst = 0;  // the largest |simd - scalar| / scale over the finite entries that differ
     const auto scale_of = [](const m4& m) {
         // |a b| + |c d| of each cross product component, rows (c1 x c2, c2 x c0, c0 x c1)
         ld cs[3][3], li[3][3];
@@ -429,6 +431,10 @@ TEST(Simd, AffineInverseMatchesTheScalarPath) {
         const m4 sc = scale_of(m);
         EXPECT_TRUE(edge_match(s.data(), ref.data(), sc.data(), 16, 4));
         differing += same_bits(s.data(), ref.data(), 16) ? 0 : 1;
+        for (int k = 0; k < 16; ++k)
+            if (std::isfinite(s.data()[k]) && std::isfinite(ref.data()[k]) && s.data()[k] != ref.data()[k] && sc.data()[k] > 0)
+                worst = std::max(worst, std::fabs(static_cast<ld>(s.data()[k]) - static_cast<ld>(ref.data()[k])) /
+                                            (static_cast<ld>(sc.data()[k]) * xt::eps<float>()));
         m4 bottom = m;  // the last row is not read
         for (const float sp : {kNan, kInf, kSub})
             for (int c = 0; c < 4; ++c) {
@@ -450,8 +456,9 @@ TEST(Simd, AffineInverseMatchesTheScalarPath) {
     for_each_edge_matrix(r, check);
     const m4 m = random_m4(r), p = xform::affine_inverse(m), ps = xform::detail::affine_inverse_simd(m);
     EXPECT_TRUE(same_bits(p.data(), ps.data(), 16)) << "affine_inverse takes the kernel";
-    std::printf("[measured] simd affine inverse (%s): differs from the scalar path in %d of the cases\n", xform::simd_level_name,
-                differing);
+    std::printf("[measured] simd affine inverse (%s): differs from the scalar path in %d of the cases, by at most %.3Lf eps "
+                "of the magnitudes (4 asserted)\n",
+                xform::simd_level_name, differing, worst);
     if (!xt::kMayFuse) {
         EXPECT_EQ(differing, 0);
     }

@@ -55,6 +55,9 @@ __device__ T exercise(T a, T b, T c) {
     to_quats(rs, qs, 2);
     rotation_vectors(qs, pts, 2);
     rotation_vectors(rs, pts, 2);
+    const T ts[2] = {T(0.25), T(0.75)};
+    slerps(qs, qs, ts, qs, 2);  // in place
+    slerps(qs, qs, T(0.5), qs, 2);
     s += pts[0].x + pts[1].y + qs[1].w + rs[0][0].x;
     return s;
 }
