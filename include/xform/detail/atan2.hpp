@@ -1,9 +1,10 @@
 // xform: two arc tangents of two arguments.
 //
 // atan2_by_atan(y, x): what the scalar functions call (rotation_vector, angle, slerp,
-// euler_from_*, log, ...) in place of std::atan2. glibc's atan2f costs 15 ns here against 6.4 for
-// atanf and 9.4 for the double atan of a ratio (GCC 12, -O2 -march=native, this project's CPU),
-// and is not the most accurate of the three: 1.36 ulp measured. For float, the octant is reduced
+// euler_from_*, log, ...) in place of std::atan2. glibc's atan2f is not the most accurate way to
+// get a float arc tangent: 1.36 ulp measured, where one double atan of the ratio, rounded once,
+// gives 0.50, and takes a little less time (a loop of 1024 calls, GCC 12 -O2 -march=native, this
+// project's CPU: 11.0 against 12.1 ns a call in one run). For float, the octant is reduced
 // here, without branches, and one double std::atan of a ratio in [0, 1] does the rest:
 //   |atan2(y, x)| = base + s atan(num / den),  num = min(|y|, |x|), den = max(|y|, |x|),
 // with (base, s) = (0, +1) for |y| <= |x|, x >= 0; (pi/2, -1) for |y| > |x|, x >= 0;
@@ -59,7 +60,7 @@ namespace detail {
 /// std::atan2(y, x) with the same special values, for the scalar functions. float: one std::atan
 /// of a ratio in [0, 1] in double, the octant reduced without branches and the result rounded once
 /// to float (see the top of this file): 0.50 ulp measured, 1 asserted, where glibc's atan2f is
-/// 1.36 ulp and twice the time. double, long double, and CUDA device code: std::atan2 itself.
+/// 1.36 ulp (and 10% slower). double, long double, and CUDA device code: std::atan2 itself.
 template <class T>
 XFORM_HD inline T atan2_by_atan(T y, T x) noexcept {
 #if !defined(__CUDA_ARCH__)
