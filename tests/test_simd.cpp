@@ -334,25 +334,50 @@ TEST(Simd, QuatProductIsBitwiseTheScalarProduct) {
 #endif
 }
 
-// The quaternion rotation kernel (Clang only: XFORM_SIMD_QUAT_ROTATE): bitwise the scalar
-// rotate on random unit and non-unit quaternions and vectors, and with every component of q or v
-// in turn NaN, +-inf, +-0 and subnormal; the unit-quaternion result within 4 eps of |v| of the
-// long double rotation (the bound of test_quat's rotate).
-TEST(Simd, QuatRotateIsBitwiseTheScalarRotate) {
+// The quaternion rotation kernel (XFORM_SIMD_QUAT_ROTATE, every x86 level): bitwise the scalar
+// rotate under Clang (which contracts the kernel's statements as the scalar operators') and where
+// nothing can fuse; under GCC's contraction within 4 eps of the terms' magnitudes,
+// |v| (1 + 2 |u| (|w| + |u|)) (t = 2 u x v is at most 2 |u| |v|; each side's cross products and
+// sums fused or not). Random unit and non-unit quaternions and vectors, and every component of q
+// or v in turn NaN, +-inf, +-0 and subnormal (NaN where the scalar path gives NaN); the
+// unit-quaternion result within 4 eps of |v| of the long double rotation (the bound of
+// test_quat's rotate).
+TEST(Simd, QuatRotateMatchesTheScalarRotate) {
 #if XFORM_SIMD_QUAT_ROTATE
     SCOPED_TRACE(xt::seed_trace());
     xt::rng r(10);
     using q4 = xform::quat<float>;
     using v3 = xform::vec3<float>;
+#if defined(__clang__)
+    constexpr bool bitwise = true;
+#else
+    constexpr bool bitwise = !xt::kMayFuse;
+#endif
     const auto rv = [&](ld k) {
         return v3(static_cast<float>(r.uniform(-k, k)), static_cast<float>(r.uniform(-k, k)), static_cast<float>(r.uniform(-k, k)));
     };
-    ld worst = 0;
+    const auto L = [](float f) { return static_cast<ld>(f); };
+    const auto scale_of = [&](const q4& q, const v3& v) {
+        const ld nu = std::sqrt(L(q.x) * L(q.x) + L(q.y) * L(q.y) + L(q.z) * L(q.z));
+        const ld nv = std::sqrt(L(v.x) * L(v.x) + L(v.y) * L(v.y) + L(v.z) * L(v.z));
+        return nv * (1 + 2 * nu * (std::fabs(L(q.w)) + nu));
+    };
+    ld worst = 0, worst_vs_scalar = 0;
+    int differing = 0;
     for (int i = 0; i < 20000; ++i) {
         const q4 q = i % 3 == 0 ? q4(rv(2), static_cast<float>(r.uniform(-2, 2))) : xt::from_ld<float>(r.unit_quat());
         const v3 v = rv(i % 4 == 0 ? 1000 : 1);
         const v3 s = xform::detail::rotate_simd(q, v), ref = xform::detail::rotate_scalar(q, v);
-        ASSERT_TRUE(std::memcmp(&s, &ref, sizeof s) == 0) << i;
+        const bool same = std::memcmp(&s, &ref, sizeof s) == 0;
+        differing += same ? 0 : 1;
+        if (bitwise) {
+            ASSERT_TRUE(same) << i;
+        } else {
+            const ld d = std::fmax(std::fabs(L(s.x) - L(ref.x)), std::fmax(std::fabs(L(s.y) - L(ref.y)), std::fabs(L(s.z) - L(ref.z))));
+            const ld e = d / (scale_of(q, v) * xt::eps<float>());
+            ASSERT_LE(e, 4.0L) << i;
+            worst_vs_scalar = std::fmax(worst_vs_scalar, e);
+        }
         if (i % 3 != 0) {
             const xt::lquat lq = xt::to_ld(q);
             const xt::lquat lv{static_cast<ld>(v.x), static_cast<ld>(v.y), static_cast<ld>(v.z), 0};
@@ -371,14 +396,18 @@ TEST(Simd, QuatRotateIsBitwiseTheScalarRotate) {
             else (&v.x)[c - 4] = sp;
             const v3 s = xform::detail::rotate_simd(q, v), ref = xform::detail::rotate_scalar(q, v);
             const float gs[3] = {s.x, s.y, s.z}, gr[3] = {ref.x, ref.y, ref.z};
+            const ld tol = std::isfinite(scale_of(q, v)) && !bitwise ? 4 * scale_of(q, v) * xt::eps<float>() : 0;
             for (int k = 0; k < 3; ++k)
-                EXPECT_TRUE((std::isnan(gs[k]) && std::isnan(gr[k])) || std::memcmp(&gs[k], &gr[k], sizeof(float)) == 0)
+                EXPECT_TRUE((std::isnan(gs[k]) && std::isnan(gr[k])) || std::memcmp(&gs[k], &gr[k], sizeof(float)) == 0 ||
+                            (std::isfinite(gs[k]) && std::isfinite(gr[k]) && std::fabs(L(gs[k]) - L(gr[k])) <= tol))
                     << "special " << sp << " at " << c << ", component " << k << ": " << gs[k] << " vs " << gr[k];
         }
     const q4 q = xt::from_ld<float>(r.unit_quat());
     const v3 v = rv(1), p = xform::rotate(q, v), ps = xform::detail::rotate_simd(q, v);
     EXPECT_TRUE(std::memcmp(&p, &ps, sizeof p) == 0) << "rotate takes the kernel";
-    std::printf("[measured] simd rotate(quat, vec3): bitwise the scalar path on 20000 random pairs; worst %.3Lf eps of |v| (unit q)\n", worst);
+    std::printf("[measured] simd rotate(quat, vec3): %s the scalar path (%d of 20000 random pairs differ, by at most %.3Lf eps of "
+                "the magnitudes); worst %.3Lf eps of |v| (unit q) against long double\n",
+                bitwise ? "bitwise" : "within contraction of", differing, worst_vs_scalar, worst);
     EXPECT_LE(worst, 4.0L);
 #else
     GTEST_SKIP() << "no quaternion rotation kernel with this compiler and target (XFORM_SIMD_QUAT_ROTATE is 0)";

@@ -201,8 +201,9 @@ template <class T>
     return detail::inverse_rescaled(q);
 }
 
-// Whether `rotate(quat<float>, vec3<float>)` runs the 128-bit kernel below (x86 SIMD levels).
-#if XFORM_SIMD_X86 && defined(__clang__)
+// Whether `rotate(quat<float>, vec3<float>)` runs the 128-bit kernel below (x86 SIMD levels, GCC
+// and Clang).
+#if XFORM_SIMD_X86
 #define XFORM_SIMD_QUAT_ROTATE 1
 #else
 #define XFORM_SIMD_QUAT_ROTATE 0
@@ -220,12 +221,20 @@ template <class T>
 /// The same on 128-bit vectors (vector extensions, no intrinsics): each cross product as
 /// u.yzx v.zxy - u.zxy v.yzx in one expression (contracted as the scalar cross is), the other
 /// operations in statements of their own (the scalar path's separate operator calls, which Clang
-/// does not contract across): bitwise the scalar path under Clang, fused or not.
+/// does not contract across): bitwise the scalar path under Clang, fused or not; under GCC
+/// bitwise where nothing fuses, within its contraction otherwise (tests/test_simd.cpp). v is read
+/// as 8 bytes and 4, and written back so (a 12-byte copy into the vector went through the stack
+/// with GCC 12: 13.8 ns a rotation against 2.7 for the scalar code; this form 1.5).
 [[nodiscard]] XFORM_INLINE vec3<float> rotate_simd(const quat<float>& q, const vec3<float>& v) noexcept {
     using v4 = float __attribute__((vector_size(16)));
-    v4 u, p = {0.0f, 0.0f, 0.0f, 0.0f};
+    using v2d = double __attribute__((vector_size(16)));
+    v4 u;
     __builtin_memcpy(&u, &q, sizeof u);
-    __builtin_memcpy(&p, &v, sizeof v);  // 12 bytes: lane 3 stays 0
+    double xy;
+    __builtin_memcpy(&xy, &v, sizeof xy);  // the bytes of v.x and v.y
+    const v2d lo = {xy, 0.0};
+    const v4 zv = {v.z, 0.0f, 0.0f, 0.0f};
+    const v4 p = __builtin_shufflevector(reinterpret_cast<v4>(lo), zv, 0, 1, 4, 5);  // (x, y, z, 0)
     const v4 u_yzx = __builtin_shufflevector(u, u, 1, 2, 0, 3), u_zxy = __builtin_shufflevector(u, u, 2, 0, 1, 3);
     const v4 w = __builtin_shufflevector(u, u, 3, 3, 3, 3);
     const v4 c = u_yzx * __builtin_shufflevector(p, p, 2, 0, 1, 3) - u_zxy * __builtin_shufflevector(p, p, 1, 2, 0, 3);
@@ -235,7 +244,9 @@ template <class T>
     const v4 d = u_yzx * __builtin_shufflevector(t, t, 2, 0, 1, 3) - u_zxy * __builtin_shufflevector(t, t, 1, 2, 0, 3);
     const v4 r = s + d;
     vec3<float> out(uninit);
-    __builtin_memcpy(&out, &r, sizeof out);  // lanes 0-2
+    const double rxy = reinterpret_cast<v2d>(r)[0];
+    __builtin_memcpy(static_cast<void*>(&out), &rxy, sizeof rxy);  // out.x and out.y
+    out.z = r[2];
     return out;
 }
 #endif
