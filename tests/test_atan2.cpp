@@ -21,6 +21,7 @@
 
 #include <xform/detail/atan2.hpp>
 
+#include "sincos_accuracy.hpp"
 #include "xform_test.hpp"
 
 #if defined(__has_feature)
@@ -49,35 +50,24 @@ constexpr int kRandom = 400000;
 // evaluation's errors (the quotient, atan, the sum with pi/2 or pi: each about 2^-53, 2^-29 ulp).
 constexpr ld kUlp = 1;
 
-/// The ulp of T at the magnitude of ref (subnormal spacing below the normal range).
-template <class T>
-ld ulp_of(ld ref) {
-    int e = 0;
-    (void)std::frexp(ref, &e);
-    constexpr int digits = std::numeric_limits<T>::digits, min_exp = std::numeric_limits<T>::min_exponent;
-    return std::ldexp(1.0L, e - digits < min_exp - digits ? min_exp - digits : e - digits);
-}
-
-template <class T>
 struct worst_case {
     ld err = 0, std_err = 0;  // this function's worst, and std::atan2's on the same inputs
-    T y = 0, x = 0;
-    void check(T yv, T xv) {
+    float y = 0, x = 0;
+    void check(float yv, float xv) {
         const ld ref = std::atan2(static_cast<ld>(yv), static_cast<ld>(xv));
-        const ld e = std::fabs(static_cast<ld>(atan2_by_atan(yv, xv)) - ref) / ulp_of<T>(ref);
+        const ld e = xt::trig::ulp_error(atan2_by_atan(yv, xv), ref);
         if (!(e <= err)) err = e, y = yv, x = xv;
-        std_err = std::max(std_err, std::fabs(static_cast<ld>(std::atan2(yv, xv)) - ref) / ulp_of<T>(ref));
+        std_err = std::max(std_err, xt::trig::ulp_error(std::atan2(yv, xv), ref));
     }
     /// (y, x) in all eight octants: the two orders and the four sign combinations.
-    void check_octants(T a, T b) {
-        for (const T sy : {T(1), T(-1)})
-            for (const T sx : {T(1), T(-1)}) check(sy * a, sx * b), check(sy * b, sx * a);
+    void check_octants(float a, float b) {
+        for (const float sy : {1.0f, -1.0f})
+            for (const float sx : {1.0f, -1.0f}) check(sy * a, sx * b), check(sy * b, sx * a);
     }
 };
 
-template <class T>
-void bitwise_as_std(T y, T x) {
-    const T got = atan2_by_atan(y, x), want = std::atan2(y, x);
+void bitwise_as_std(float y, float x) {
+    const float got = atan2_by_atan(y, x), want = std::atan2(y, x);
     if (std::isnan(want)) {
         EXPECT_TRUE(std::isnan(got)) << "atan2(" << y << ", " << x << ") = " << got;
         return;
@@ -87,42 +77,39 @@ void bitwise_as_std(T y, T x) {
         << " (signbit " << std::signbit(want) << ")";
 }
 
-template <class T>
 void special_values() {
-    const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
-    const T tiny = std::numeric_limits<T>::denorm_min(), big = std::numeric_limits<T>::max();
-    const std::vector<T> special = {T(0), T(-0.0), inf, -inf, nan, -nan};
-    const std::vector<T> finite = {T(1), T(-1), T(2.5), T(-3), tiny, -tiny, big, -big};
-    for (const T y : special) {
-        for (const T x : special) bitwise_as_std(y, x);
-        for (const T x : finite) bitwise_as_std(y, x), bitwise_as_std(x, y);
+    const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+    const float tiny = std::numeric_limits<float>::denorm_min(), big = std::numeric_limits<float>::max();
+    const std::vector<float> special = {0.0f, -0.0f, inf, -inf, nan, -nan};
+    const std::vector<float> finite = {1.0f, -1.0f, 2.5f, -3.0f, tiny, -tiny, big, -big};
+    for (const float y : special) {
+        for (const float x : special) bitwise_as_std(y, x);
+        for (const float x : finite) bitwise_as_std(y, x), bitwise_as_std(x, y);
     }
 }
 
-/// Every kStride-th float ratio t in [0, 1] as (t, 1) in each octant (for double the float t
-/// widened, then its neighbours), plus the octant borders.
-template <class T>
-worst_case<T> sweep() {
-    worst_case<T> w;
+/// Every kStride-th float ratio t in [0, 1] as (t, 1) in each octant, and its neighbour, plus the
+/// octant borders and seeded random pairs.
+worst_case sweep() {
+    worst_case w;
     for (std::uint32_t b = 0; b <= 0x3f800000u; b += kStride) {
-        float tf;
-        std::memcpy(&tf, &b, sizeof tf);
-        const T t = static_cast<T>(tf);
-        w.check_octants(t, T(1));
-        w.check_octants(std::nextafter(t, T(1)), T(1));
+        float t;
+        std::memcpy(&t, &b, sizeof t);
+        w.check_octants(t, 1.0f);
+        w.check_octants(std::nextafter(t, 1.0f), 1.0f);
     }
-    for (const T t : {T(1), std::nextafter(T(1), T(0)), std::nextafter(T(1), T(2)), T(0.5), T(1e-30), T(3e-39)})
-        w.check_octants(t, T(1)), w.check_octants(t * T(1e20), T(1e20));
+    for (const float t : {1.0f, std::nextafter(1.0f, 0.0f), std::nextafter(1.0f, 2.0f), 0.5f, 1e-30f, 3e-39f})
+        w.check_octants(t, 1.0f), w.check_octants(t * 1e20f, 1e20f);
     xt::rng r(41);
     for (int i = 0; i < kRandom; ++i) {
-        const T a = static_cast<T>(std::exp2(r.uniform(-60, 60))), b = static_cast<T>(std::exp2(r.uniform(-60, 60)));
+        const float a = static_cast<float>(std::exp2(r.uniform(-60, 60))), b = static_cast<float>(std::exp2(r.uniform(-60, 60)));
         w.check(r.uniform() < 0.5L ? a : -a, r.uniform() < 0.5L ? b : -b);
     }
     return w;
 }
 
 TEST(Atan2ByAtan, FloatWithin1Ulp) {
-    const worst_case<float> w = sweep<float>();
+    const worst_case w = sweep();
     EXPECT_LE(w.err, kUlp) << "at (" << w.y << ", " << w.x << ")";
     std::printf("[measured] atan2_by_atan<float>: %.3Lf ulp worst (at y = %a, x = %a); std::atan2 %.3Lf\n", w.err,
                 static_cast<double>(w.y), static_cast<double>(w.x), w.std_err);
@@ -138,7 +125,7 @@ TEST(Atan2ByAtan, DoubleIsStdBitwise) {
 }
 
 TEST(Atan2ByAtan, SpecialValuesAreStdBitwise) {
-    special_values<float>();
+    special_values();
     // the exact octant results: atan2(y, y) is pi/4 rounded, in each quadrant
     EXPECT_EQ(atan2_by_atan(2.0f, 2.0f), static_cast<float>(xt::rng::pi() / 4));
     EXPECT_EQ(atan2_by_atan(-2.0f, -2.0f), static_cast<float>(-3 * xt::rng::pi() / 4));
@@ -150,7 +137,7 @@ TEST(Atan2ByAtan, SpecialValuesAreStdBitwise) {
 TEST(Atan2ByAtan, ExtremeRatios) {
     // the quotient underflows (to a subnormal or to zero) or the inputs are subnormal: the result
     // is still within the bound (or exact: 0, pi/2, pi)
-    worst_case<float> wf;
+    worst_case wf;
     const float fmin = std::numeric_limits<float>::denorm_min(), fmax = std::numeric_limits<float>::max();
     for (const float a : {fmin, 3 * fmin, 1e-38f, 1e-20f, 1.0f})
         for (const float b : {fmin, 7 * fmin, 1e-30f, 1.0f, 1e30f, fmax}) wf.check_octants(a, b);
