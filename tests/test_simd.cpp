@@ -64,7 +64,7 @@ v4 random_v4(xt::rng& r) {
 
 bool same_bits(const float* a, const float* b, int n) { return std::memcmp(a, b, sizeof(float) * static_cast<std::size_t>(n)) == 0; }
 
-#if XFORM_SIMD_X86
+#if XFORM_SIMD_KERNELS
 // Per component: the magnitudes summed in (a * b)[j][i], sum_k |a[k][i] b[j][k]|.
 m4 product_scale(const m4& a, const m4& b) {
     m4 s(xform::uninit);
@@ -119,6 +119,7 @@ void for_each_edge_matrix(xt::rng& r, F&& f) {
     f(m4::identity());
 }
 
+#if XFORM_SIMD_X86
 int count_nonfinite(const m4& m) {
     int n = 0;
     for (int k = 0; k < 16; ++k) n += std::isfinite(m.data()[k]) ? 0 : 1;
@@ -131,6 +132,7 @@ int count_nan(const m4& m) {
 }
 
 #endif // XFORM_SIMD_X86
+#endif // XFORM_SIMD_KERNELS
 
 } // namespace
 
@@ -158,7 +160,7 @@ TEST(Simd, ConstantEvaluationUsesTheScalarPath) {
     EXPECT_EQ(bi, xform::detail::inverse_scalar(b));
 }
 
-#if !XFORM_SIMD_X86
+#if !XFORM_SIMD_KERNELS
 
 // Without x86 kernels the public functions are the scalar paths, bit for bit.
 TEST(Simd, PublicFunctionsAreTheScalarPathsWithoutKernels) {
@@ -187,10 +189,15 @@ TEST(Simd, PublicFunctionsCallTheKernelsAtRunTime) {
         // avx2 and avx512, which vectorizes the scalar product better), the scalar path otherwise.
         const m4 p = a * b, ps = XFORM_SIMD_MAT4_PRODUCT ? xform::detail::mul_simd(a, b) : xform::detail::mul_scalar(a, b);
         const v4 q = a * v, qs = xform::detail::mul_simd(a, v);
-        const m4 x = xform::inverse(a), xs = xform::detail::inverse_simd(a);
+        const m4 g = xform::rigid_inverse(a), gs = xform::detail::rigid_inverse_simd(a);
         EXPECT_TRUE(same_bits(p.data(), ps.data(), 16));
         EXPECT_TRUE(same_bits(q.data(), qs.data(), 4));
+        EXPECT_TRUE(same_bits(g.data(), gs.data(), 16));
+#if XFORM_SIMD_X86
+        // the general inverse has an x86 kernel only (detail/simd_neon.hpp says why)
+        const m4 x = xform::inverse(a), xs = xform::detail::inverse_simd(a);
         EXPECT_TRUE(same_bits(x.data(), xs.data(), 16));
+#endif
     }
 }
 
@@ -282,15 +289,25 @@ TEST(Simd, ProductsOfEdgeInputsMatchTheScalarReference) {
 // The inverse kernel: the same forward-error bound as the scalar adjugate (test_inverse.cpp,
 // 4 cond_inf eps up to condition 1e3), and close to the scalar path (not bitwise: det is formed
 // as row 0 of m times column 0 of the adjugate, the scalar path by Laplace expansion).
-// The quaternion product kernel (Clang only: XFORM_SIMD_QUAT_PRODUCT): bitwise the scalar
-// Hamilton product, because Clang contracts the kernel's `p * q + r` as it contracts the scalar
-// expression, on random quaternions (unit and of norms up to 1e3) and on every component in turn
-// NaN, +-inf, +-0 and subnormal; within 2 eps of sum |a_i b_j| of the long double product.
-TEST(Simd, QuatProductIsBitwiseTheScalarProduct) {
+// The quaternion product kernel (XFORM_SIMD_QUAT_PRODUCT: Clang at the x86 levels, both
+// compilers on aarch64): bitwise the scalar Hamilton product under Clang, which contracts the
+// kernel's `p * q + r` as it contracts the scalar expression, and wherever nothing can fuse. GCC
+// (aarch64) contracts its packed scalar product otherwise: there each component is within 4 eps
+// of sum |a_i b_j| of the scalar path's (each side within 2 of the exact sum, fused or not).
+// Random quaternions (unit and of norms up to 1e3) and every component in turn NaN, +-inf, +-0
+// and subnormal; within 2 eps of sum |a_i b_j| of the long double product.
+TEST(Simd, QuatProductMatchesTheScalarProduct) {
 #if XFORM_SIMD_QUAT_PRODUCT
     SCOPED_TRACE(xt::seed_trace());
     xt::rng r(9);
     using q4 = xform::quat<float>;
+#if defined(__clang__)
+    constexpr bool bitwise = true;
+#else
+    constexpr bool bitwise = !xt::kMayFuse;
+#endif
+    int differing = 0;
+    ld worst_vs_scalar = 0;
     const auto random_q = [&](ld lo, ld hi) {
         return q4::from_xyzw(static_cast<float>(r.uniform(lo, hi)), static_cast<float>(r.uniform(lo, hi)),
                              static_cast<float>(r.uniform(lo, hi)), static_cast<float>(r.uniform(lo, hi)));
@@ -300,7 +317,10 @@ TEST(Simd, QuatProductIsBitwiseTheScalarProduct) {
         const ld k = i % 4 == 0 ? 1000 : 1;
         const q4 a = random_q(-k, k), b = random_q(-k, k);
         const q4 s = xform::detail::mul_simd(a, b), ref = xform::detail::mul_scalar(a, b);
-        ASSERT_TRUE(std::memcmp(&s, &ref, sizeof s) == 0) << i;
+        if (bitwise) {
+            ASSERT_TRUE(std::memcmp(&s, &ref, sizeof s) == 0) << i;
+        }
+        differing += std::memcmp(&s, &ref, sizeof s) == 0 ? 0 : 1;
         const auto L = [](float v) { return static_cast<ld>(v); };
         const ld ax = L(a.x), ay = L(a.y), az = L(a.z), aw = L(a.w), bx = L(b.x), by = L(b.y), bz = L(b.z), bw = L(b.w);
         const ld exact[4] = {aw * bx + ax * bw + ay * bz - az * by, aw * by - ax * bz + ay * bw + az * bx,
@@ -309,8 +329,13 @@ TEST(Simd, QuatProductIsBitwiseTheScalarProduct) {
                            std::fabs(aw * by) + std::fabs(ax * bz) + std::fabs(ay * bw) + std::fabs(az * bx),
                            std::fabs(aw * bz) + std::fabs(ax * by) + std::fabs(ay * bx) + std::fabs(az * bw),
                            std::fabs(aw * bw) + std::fabs(ax * bx) + std::fabs(ay * by) + std::fabs(az * bz)};
-        const float got[4] = {s.x, s.y, s.z, s.w};
-        for (int c = 0; c < 4; ++c) worst = std::fmax(worst, std::fabs(exact[c] - static_cast<ld>(got[c])) / (mag[c] * xt::eps<float>()));
+        const float got[4] = {s.x, s.y, s.z, s.w}, scalar[4] = {ref.x, ref.y, ref.z, ref.w};
+        for (int c = 0; c < 4; ++c) {
+            worst = std::fmax(worst, std::fabs(exact[c] - static_cast<ld>(got[c])) / (mag[c] * xt::eps<float>()));
+            const ld d = std::fabs(static_cast<ld>(got[c]) - static_cast<ld>(scalar[c])) / (mag[c] * xt::eps<float>());
+            worst_vs_scalar = std::fmax(worst_vs_scalar, d);
+            EXPECT_LE(d, 4.0L) << i << ", component " << c;
+        }
     }
     const float specials[] = {kNan, kInf, -kInf, 0.0f, -0.0f, kSub, -kSub};
     for (const float sp : specials)
@@ -320,14 +345,28 @@ TEST(Simd, QuatProductIsBitwiseTheScalarProduct) {
             f[c % 4] = sp;
             const q4 s = xform::detail::mul_simd(a, b), ref = xform::detail::mul_scalar(a, b);
             const float gs[4] = {s.x, s.y, s.z, s.w}, gr[4] = {ref.x, ref.y, ref.z, ref.w};
-            for (int k = 0; k < 4; ++k)
-                EXPECT_TRUE((std::isnan(gs[k]) && std::isnan(gr[k])) || std::memcmp(&gs[k], &gr[k], sizeof(float)) == 0)
+            for (int k = 0; k < 4; ++k) {
+                // off the bitwise targets: both finite and within 4 eps of a bound on the terms'
+                // magnitude, (sum |a_i|) (sum |b_j|), a few subnormal steps for a subnormal result
+                ld sa = 0, sb = 0;
+                for (int j = 0; j < 4; ++j) {
+                    sa += std::fabs(static_cast<ld>((&a.x)[j]));
+                    sb += std::fabs(static_cast<ld>((&b.x)[j]));
+                }
+                const ld mag = sa * sb;
+                const bool near = !bitwise && std::isfinite(gs[k]) && std::isfinite(gr[k]) &&
+                                  std::fabs(static_cast<ld>(gs[k]) - static_cast<ld>(gr[k])) <=
+                                      4 * mag * xt::eps<float>() + 8 * static_cast<ld>(std::numeric_limits<float>::denorm_min());
+                EXPECT_TRUE((std::isnan(gs[k]) && std::isnan(gr[k])) || std::memcmp(&gs[k], &gr[k], sizeof(float)) == 0 || near)
                     << "special " << sp << " at " << c << ", component " << k << ": " << gs[k] << " vs " << gr[k];
+            }
         }
     const q4 a = random_q(-1, 1), b = random_q(-1, 1);
     const q4 p = a * b, ps = xform::detail::mul_simd(a, b);
     EXPECT_TRUE(std::memcmp(&p, &ps, sizeof p) == 0) << "operator* takes the kernel";
-    std::printf("[measured] simd quat * quat: bitwise the scalar path on 20000 random pairs; worst %.3Lf eps of sum |a b|\n", worst);
+    std::printf("[measured] simd quat * quat (%s): %s the scalar path (%d of 20000 random pairs differ, by at most %.3Lf eps of "
+                "sum |a b|); worst %.3Lf eps of sum |a b| against long double\n",
+                xform::simd_level_name, bitwise ? "bitwise" : "within contraction of", differing, worst_vs_scalar, worst);
     EXPECT_LE(worst, 2.0L);
 #else
     GTEST_SKIP() << "no quaternion product kernel with this compiler and target (XFORM_SIMD_QUAT_PRODUCT is 0)";
@@ -414,6 +453,7 @@ TEST(Simd, QuatRotateMatchesTheScalarRotate) {
 #endif
 }
 
+#if XFORM_SIMD_X86
 // The affine-inverse kernel: bitwise the scalar path (the rows of L^-1 as cross products over
 // det, -(L^-1 t)) where the target cannot fuse; where it can, each entry within 4 eps of the
 // magnitudes it is computed from (the cross product's two terms over |det|, det's own terms
@@ -493,6 +533,8 @@ TEST(Simd, AffineInverseMatchesTheScalarPath) {
     }
 }
 
+#endif // XFORM_SIMD_X86
+
 // The rigid-inverse kernel: R^T copied exactly (bitwise, whatever the entries: NaN, infinities,
 // signed zeros) with a 0 last row, -(R^T t) equal to the scalar path up to FMA contraction
 // (bitwise where the target cannot fuse), the corner 1, on random rigid transforms and on
@@ -533,6 +575,7 @@ TEST(Simd, RigidInverseMatchesTheScalarPath) {
     }
 }
 
+#if XFORM_SIMD_X86
 TEST(Simd, Mat4InverseWithinConditionTimesEps) {
     SCOPED_TRACE(xt::seed_trace());
     xt::rng r(5);
@@ -753,3 +796,4 @@ TEST(Simd, Mat4InverseOfInfAndSubnormalInputsMatchesTheScalarPath) {
 }
 
 #endif // XFORM_SIMD_X86
+#endif // XFORM_SIMD_KERNELS

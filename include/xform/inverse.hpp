@@ -86,14 +86,14 @@ XFORM_INLINE mat4<float> inverse_simd(const mat4<float>& m) noexcept {
 #endif
 
 // The scalar reference of rigid_inverse, always compiled; the SSE kernel of detail/simd_mat4.hpp
-// computes the same (tests/test_simd.cpp compares them).
+// and the NEON one of detail/simd_neon.hpp compute the same (tests/test_simd.cpp compares them).
 template <class T>
 XFORM_HD XFORM_INLINE constexpr mat4<T> rigid_inverse_scalar(const mat4<T>& m) noexcept {
     const mat3<T> rt = transpose(linear_part(m));
     const vec3<T> t = -(rt * m[3].xyz());
     return {vec4<T>(rt[0], 0), vec4<T>(rt[1], 0), vec4<T>(rt[2], 0), vec4<T>(t, 1)};
 }
-#if XFORM_SIMD_X86
+#if XFORM_SIMD_KERNELS
 XFORM_INLINE mat4<float> rigid_inverse_simd(const mat4<float>& m) noexcept {
     mat4<float> r(uninit);
     simd::mat4_rigid_inverse(m.data(), r.data());
@@ -231,7 +231,7 @@ template <class T>
 /// for a rotation up to rounding; for anything else (scale, shear) it is not the inverse.
 template <class T>
 [[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat4<T> rigid_inverse(const mat4<T>& m) noexcept {
-#if XFORM_SIMD_X86
+#if XFORM_SIMD_KERNELS
     if constexpr (std::is_same_v<T, float>)
         if (!XFORM_IS_CONSTANT_EVALUATED()) return detail::rigid_inverse_simd(m);
 #endif

@@ -10,6 +10,7 @@
 
 #include "vec.hpp"
 #include "detail/simd_mat4.hpp"
+#include "detail/simd_neon.hpp"
 
 XFORM_NAMESPACE_BEGIN
 
@@ -234,7 +235,7 @@ template <class T>
 [[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat4<T> mul_scalar(const mat4<T>& a, const mat4<T>& b) noexcept {
     return {mul_scalar(a, b[0]), mul_scalar(a, b[1]), mul_scalar(a, b[2]), mul_scalar(a, b[3])};
 }
-#if XFORM_SIMD_X86
+#if XFORM_SIMD_KERNELS
 [[nodiscard]] XFORM_INLINE vec4<float> mul_simd(const mat4<float>& m, const vec4<float>& v) noexcept {
     vec4<float> r(uninit);
     simd::mat4_mul_vec4(m.data(), v.data(), r.data());
@@ -250,7 +251,7 @@ template <class T>
 
 template <class T>
 [[nodiscard]] XFORM_HD XFORM_INLINE constexpr vec4<T> operator*(const mat4<T>& m, const vec4<T>& v) noexcept {
-#if XFORM_SIMD_X86
+#if XFORM_SIMD_KERNELS
     if constexpr (std::is_same_v<T, float>)
         if (!XFORM_IS_CONSTANT_EVALUATED()) return detail::mul_simd(m, v);
 #endif
@@ -264,7 +265,7 @@ template <class T>
 [[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat3<T> operator*(const mat3<T>& a, const mat3<T>& b) noexcept { return {a * b[0], a * b[1], a * b[2]}; }
 template <class T>
 [[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat4<T> operator*(const mat4<T>& a, const mat4<T>& b) noexcept {
-#if XFORM_SIMD_X86 && XFORM_SIMD_MAT4_PRODUCT
+#if XFORM_SIMD_KERNELS && XFORM_SIMD_MAT4_PRODUCT
     if constexpr (std::is_same_v<T, float>)
         if (!XFORM_IS_CONSTANT_EVALUATED()) return detail::mul_simd(a, b);
 #endif

@@ -79,8 +79,10 @@ template <class T>
 
 // Whether `quat<float> * quat<float>` runs the 128-bit kernel below: with Clang at the x86 SIMD
 // levels, which leaves the scalar product scalar (2.3 ns against GCC's packed 1.06 in the same
-// benchmark); GCC packs the scalar product itself.
-#if XFORM_SIMD_X86 && defined(__clang__)
+// benchmark); GCC packs the scalar product itself there. On aarch64 with both compilers: GCC 12
+// and Clang 16 pack the scalar product with tbl shuffles and moves (23 and 24 instructions;
+// llvm-mca 18.2 and 21.1 cycles on the tsv110 model), where this kernel is 15 (11.2).
+#if (XFORM_SIMD_X86 && defined(__clang__)) || XFORM_SIMD_NEON
 #define XFORM_SIMD_QUAT_PRODUCT 1
 #else
 #define XFORM_SIMD_QUAT_PRODUCT 0
@@ -119,7 +121,7 @@ template <class T>
     r = ay * b2 + r;                // + (y bz, y bw, -y bx, -y by)
     r = az * b3 + r;                // + (-z by, z bx, z bw, -z bz)
     quat<float> q(uninit);
-    __builtin_memcpy(&q, &r, sizeof q);
+    __builtin_memcpy(static_cast<void*>(&q), &r, sizeof q);
     return q;
 }
 #endif
