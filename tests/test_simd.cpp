@@ -19,8 +19,10 @@
 
 #include <xform/inverse.hpp>
 #include <xform/mat.hpp>
+#include <xform/rotation.hpp>
 
 #include "ref4.hpp"
+#include "reference.hpp"
 #include "xform_test.hpp"
 
 namespace {
@@ -450,6 +452,101 @@ TEST(Simd, QuatRotateMatchesTheScalarRotate) {
     EXPECT_LE(worst, 4.0L);
 #else
     GTEST_SKIP() << "no quaternion rotation kernel with this compiler and target (XFORM_SIMD_QUAT_ROTATE is 0)";
+#endif
+}
+
+// The quaternion-to-matrix kernel (XFORM_SIMD_QUAT_TO_MAT3, every x86 level) against the scalar
+// to_mat3 (the same branches, then mat3_from_quat_times(q, 1 / |q|^2)): bitwise under Clang and
+// where nothing can fuse. Under GCC's contraction each entry is within 4 eps of the magnitudes
+// it is formed from: (xx + yy + zz + ww) |s| on the diagonal, 2 (|xy| + |wz|) |s| (and the like)
+// off it, each side within 2 of the exact value fused or not. Random unit quaternions, non-unit
+// ones of norms 1e-3 to 1e3, tiny and huge ones (the normalizing branch), and every component in
+// turn NaN, +-inf, +-0 and subnormal; the unit-quaternion result within to_mat3's 4 eps an entry
+// of the long double matrix.
+TEST(Simd, QuatToMat3MatchesTheScalarPath) {
+#if XFORM_SIMD_QUAT_TO_MAT3
+    SCOPED_TRACE(xt::seed_trace());
+    xt::rng r(13);
+    using q4 = xform::quat<float>;
+    using m3 = xform::mat3<float>;
+#if defined(__clang__)
+    constexpr bool bitwise = true;
+#else
+    constexpr bool bitwise = !xt::kMayFuse;
+#endif
+    const auto scalar = [](const q4& q) {
+        const float n = xform::dot(q, q);
+        if (xform::detail::sq_norm_safe(n)) return xform::detail::mat3_from_quat_scaled(q, n);
+        return xform::detail::mat3_from_quat_rescaled(q);
+    };
+    // The magnitudes each entry is formed from, for the q the conversion actually uses.
+    const auto scale_of = [](const q4& q0) {
+        const float n0 = xform::dot(q0, q0);
+        const q4 q = xform::detail::sq_norm_safe(n0) ? q0 : xform::normalize(q0);
+        const ld x = static_cast<ld>(q.x), y = static_cast<ld>(q.y), z = static_cast<ld>(q.z), w = static_cast<ld>(q.w);
+        const ld s = 1 / static_cast<ld>(xform::dot(q, q)), diag = (x * x + y * y + z * z + w * w) * s;
+        const auto off = [&](ld a, ld b) { return 2 * (std::fabs(a) + std::fabs(b)) * s; };
+        m3 m(xform::uninit);
+        m[0] = {static_cast<float>(diag), static_cast<float>(off(x * y, w * z)), static_cast<float>(off(x * z, w * y))};
+        m[1] = {static_cast<float>(off(x * y, w * z)), static_cast<float>(diag), static_cast<float>(off(y * z, w * x))};
+        m[2] = {static_cast<float>(off(x * z, w * y)), static_cast<float>(off(y * z, w * x)), static_cast<float>(diag)};
+        return m;
+    };
+    int differing = 0;
+    ld worst_vs_scalar = 0, worst = 0;
+    const auto check = [&](const q4& q) {
+        const m3 k = xform::detail::to_mat3_simd(q), ref = scalar(q);
+        const bool same = std::memcmp(&k, &ref, sizeof k) == 0;
+        differing += same ? 0 : 1;
+        if (bitwise || same) {
+            EXPECT_TRUE(same) << q.x << " " << q.y << " " << q.z << " " << q.w;
+            return;
+        }
+        const m3 sc = scale_of(q);
+        for (int c = 0; c < 3; ++c)
+            for (int i = 0; i < 3; ++i) {
+                const float a = k[c][i], b = ref[c][i];
+                if (std::isnan(a) && std::isnan(b)) continue;
+                ASSERT_TRUE(std::isfinite(a) && std::isfinite(b)) << a << " vs " << b;
+                const ld d = std::fabs(static_cast<ld>(a) - static_cast<ld>(b)) / (static_cast<ld>(sc[c][i]) * xt::eps<float>());
+                worst_vs_scalar = std::fmax(worst_vs_scalar, d);
+                EXPECT_LE(d, 4.0L) << "entry (" << i << ", " << c << ") of " << q.x << " " << q.y << " " << q.z << " " << q.w;
+            }
+    };
+    for (int i = 0; i < 20000; ++i) {
+        const q4 u = xt::from_ld<float>(r.unit_quat());
+        check(u);
+        const xt::lmat3 exact = xt::to_lmat3(xt::to_ld(u));
+        const m3 k = xform::detail::to_mat3_simd(u);
+        for (int c = 0; c < 3; ++c)
+            for (int j = 0; j < 3; ++j)
+                worst = std::fmax(worst, std::fabs(exact.c[c][j] - static_cast<ld>(k[c][j])) / xt::eps<float>());
+        const ld kk = i % 3 == 0 ? 1e3L : i % 3 == 1 ? 1 : 1e-3L;
+        check(q4::from_xyzw(static_cast<float>(r.uniform(-kk, kk)), static_cast<float>(r.uniform(-kk, kk)),
+                            static_cast<float>(r.uniform(-kk, kk)), static_cast<float>(r.uniform(-kk, kk))));
+        if (i % 100 == 0) {
+            check(u * 1e-30f);  // |q|^2 underflows: the normalizing branch
+            check(u * 1e30f);   // |q|^2 overflows
+        }
+    }
+    const float specials[] = {kNan, kInf, -kInf, 0.0f, -0.0f, kSub, -kSub};
+    for (const float sp : specials)
+        for (int c = 0; c < 4; ++c) {
+            q4 q = xt::from_ld<float>(r.unit_quat());
+            (&q.x)[c] = sp;
+            check(q);
+        }
+    check(q4::from_xyzw(0, 0, 0, 0));
+    check(q4::from_xyzw(kSub, -kSub, kSub, kSub));
+    const q4 q = xt::from_ld<float>(r.unit_quat());
+    const m3 p = xform::to_mat3(q), ps = xform::detail::to_mat3_simd(q);
+    EXPECT_TRUE(std::memcmp(&p, &ps, sizeof p) == 0) << "to_mat3 takes the kernel";
+    std::printf("[measured] simd quat -> mat3 (%s): %s the scalar path (%d of the cases differ, by at most %.3Lf eps of the "
+                "magnitudes); worst %.3Lf eps (unit q) against long double\n",
+                xform::simd_level_name, bitwise ? "bitwise" : "within contraction of", differing, worst_vs_scalar, worst);
+    EXPECT_LE(worst, 4.0L);
+#else
+    GTEST_SKIP() << "no quaternion-to-matrix kernel with this compiler and target (XFORM_SIMD_QUAT_TO_MAT3 is 0)";
 #endif
 }
 

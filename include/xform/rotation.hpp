@@ -67,7 +67,78 @@ XFORM_HD XFORM_COLD mat3<T> mat3_from_quat_rescaled(const quat<T>& q0) noexcept 
     const quat<T> q = normalize(q0);  // zero -> identity, NaN -> NaN, tiny/huge -> unit
     return mat3_from_quat_scaled(q, dot(q, q));
 }
+template <class T>
+XFORM_HD XFORM_COLD quat<T> normalize_cold(const quat<T>& q) noexcept {
+    return normalize(q);
+}
 } // namespace detail
+
+// Whether `to_mat3(quat<float>)` runs the 128-bit kernel below (every x86 level, GCC and Clang).
+#if XFORM_SIMD_X86
+#define XFORM_SIMD_QUAT_TO_MAT3 1
+#else
+#define XFORM_SIMD_QUAT_TO_MAT3 0
+#endif
+
+#if XFORM_SIMD_QUAT_TO_MAT3
+namespace detail {
+/// mat3_from_quat_times(q, s) on 128-bit vectors (vector extensions, no intrinsics): the squares
+/// and the products (xy, xz, yz), w (z, y, x) in one multiply each, the diagonal
+/// (ww + xx) - (yy + zz) and its permutations, the off-diagonal sums and differences, each
+/// operation a statement of its own as the scalar path's; then 5 shuffles put the 9 entries in
+/// column-major order for a 16, 16 and 4-byte store. Bitwise the scalar path under Clang, which
+/// contracts neither; under GCC bitwise where nothing fuses, and within its contraction otherwise
+/// (tests/test_simd.cpp).
+[[nodiscard]] XFORM_INLINE mat3<float> mat3_from_quat_times_simd(const quat<float>& q, float s) noexcept {
+    using v4 = float __attribute__((vector_size(16)));
+    v4 u;
+    __builtin_memcpy(&u, &q, sizeof u);
+    const v4 sq = u * u;  // (xx, yy, zz, ww)
+    const v4 ws = __builtin_shufflevector(sq, sq, 3, 3, 3, 3) + sq;  // (ww + xx, ww + yy, ww + zz, .)
+    const v4 rs = __builtin_shufflevector(sq, sq, 1, 0, 0, 3) + __builtin_shufflevector(sq, sq, 2, 2, 1, 3);  // (yy + zz, xx + zz, xx + yy, .)
+    const v4 a = __builtin_shufflevector(u, u, 0, 0, 1, 3) * __builtin_shufflevector(u, u, 1, 2, 2, 3);  // (xy, xz, yz, .)
+    const v4 b = __builtin_shufflevector(u, u, 3, 3, 3, 3) * __builtin_shufflevector(u, u, 2, 1, 0, 3);  // (wz, wy, wx, .)
+    const v4 d = ws - rs;
+    const v4 p = a + b;  // (xy + wz, xz + wy, yz + wx)
+    const v4 m = a - b;  // (xy - wz, xz - wy, yz - wx)
+    const float s2 = s + s;
+    const v4 ds = d * s, ps = p * s2, ms = m * s2;
+    // Column-major: (d0, p0, m1 | m0, d1, p2 | p1, m2, d2).
+    const v4 t = __builtin_shufflevector(ds, ps, 0, 4, 1, 5);  // (d0, p0, d1, p1)
+    const v4 v0 = __builtin_shufflevector(t, ms, 0, 1, 5, 4);  // (d0, p0, m1, m0)
+    const v4 l = __builtin_shufflevector(ds, ps, 1, 1, 6, 6);  // (d1, d1, p2, p2)
+    const v4 h = __builtin_shufflevector(ps, ms, 1, 1, 6, 6);  // (p1, p1, m2, m2)
+    const v4 v1 = __builtin_shufflevector(l, h, 0, 2, 4, 6);   // (d1, p2, p1, m2)
+    static_assert(sizeof(mat3<float>) == 36, "mat3<float> is nine floats");
+    mat3<float> r(uninit);
+    unsigned char* out = static_cast<unsigned char*>(static_cast<void*>(&r));
+    __builtin_memcpy(out, &v0, sizeof v0);
+    __builtin_memcpy(out + 16, &v1, sizeof v1);
+    r[2].z = ds[2];
+    return r;
+}
+/// to_mat3(q) through the kernel, with the scalar function's branches: a q whose |q|^2 would
+/// under- or overflow (or is 0 or NaN) is normalized first. Under Clang both paths end in the
+/// kernel: where the cold path returns a matrix of its own, Clang merges the two results through a
+/// stack temporary, whose 16-byte stores and 32-byte reload do not forward (5.6 against 3.8 ns a
+/// conversion in one scratch run); GCC keeps the fast path's result in registers either way and
+/// measured faster with the cold path apart (3.3 against 4.2).
+[[nodiscard]] XFORM_INLINE mat3<float> to_mat3_simd(const quat<float>& q) noexcept {
+    float n = dot(q, q);
+#if defined(__clang__)
+    quat<float> u = q;
+    if (!sq_norm_safe(n)) {
+        u = normalize_cold(q);
+        n = dot(u, u);
+    }
+    return mat3_from_quat_times_simd(u, 1.0f / n);
+#else
+    if (sq_norm_safe(n)) return mat3_from_quat_times_simd(q, 1.0f / n);
+    return mat3_from_quat_rescaled(q);
+#endif
+}
+} // namespace detail
+#endif
 
 /// The rotation matrix of q, exact in its scale: the non-reduced form
 /// (w^2 + x^2 - y^2 - z^2, 2(xy + wz), ...) divided by |q|^2, so a slightly non-unit q gives a
@@ -75,6 +146,9 @@ XFORM_HD XFORM_COLD mat3<T> mat3_from_quat_rescaled(const quat<T>& q0) noexcept 
 /// `normalize` does); a q whose |q|^2 would under- or overflow is normalized first; NaN gives NaN.
 template <class T>
 [[nodiscard]] XFORM_HD inline mat3<T> to_mat3(const quat<T>& q) noexcept {
+#if XFORM_SIMD_QUAT_TO_MAT3
+    if constexpr (std::is_same_v<T, float>) return detail::to_mat3_simd(q);
+#endif
     const T n = dot(q, q);
     if (detail::sq_norm_safe(n)) return detail::mat3_from_quat_scaled(q, n);
     return detail::mat3_from_quat_rescaled(q);
