@@ -121,7 +121,6 @@ void for_each_edge_matrix(xt::rng& r, F&& f) {
     f(m4::identity());
 }
 
-#if XFORM_SIMD_X86
 int count_nonfinite(const m4& m) {
     int n = 0;
     for (int k = 0; k < 16; ++k) n += std::isfinite(m.data()[k]) ? 0 : 1;
@@ -133,7 +132,6 @@ int count_nan(const m4& m) {
     return n;
 }
 
-#endif // XFORM_SIMD_X86
 #endif // XFORM_SIMD_KERNELS
 
 } // namespace
@@ -195,11 +193,8 @@ TEST(Simd, PublicFunctionsCallTheKernelsAtRunTime) {
         EXPECT_TRUE(same_bits(p.data(), ps.data(), 16));
         EXPECT_TRUE(same_bits(q.data(), qs.data(), 4));
         EXPECT_TRUE(same_bits(g.data(), gs.data(), 16));
-#if XFORM_SIMD_X86
-        // the general inverse has an x86 kernel only (detail/simd_neon.hpp says why)
         const m4 x = xform::inverse(a), xs = xform::detail::inverse_simd(a);
         EXPECT_TRUE(same_bits(x.data(), xs.data(), 16));
-#endif
     }
 }
 
@@ -672,7 +667,6 @@ TEST(Simd, RigidInverseMatchesTheScalarPath) {
     }
 }
 
-#if XFORM_SIMD_X86
 TEST(Simd, Mat4InverseWithinConditionTimesEps) {
     SCOPED_TRACE(xt::seed_trace());
     xt::rng r(5);
@@ -892,5 +886,4 @@ TEST(Simd, Mat4InverseOfInfAndSubnormalInputsMatchesTheScalarPath) {
     EXPECT_EQ(count_nonfinite(xform::detail::inverse_simd(sub)), count_nonfinite(xform::detail::inverse_scalar(sub)));
 }
 
-#endif // XFORM_SIMD_X86
 #endif // XFORM_SIMD_KERNELS

@@ -50,7 +50,7 @@
 // XFORM_SIMD_NEON: the level is neon on 64-bit Arm with GCC or Clang, so the aarch64 kernels of
 // detail/simd_neon.hpp (the compilers' vector extensions, no <arm_neon.h>) are compiled.
 // XFORM_SIMD_KERNELS: either; the kernels both sets provide (mat4 * vec4, mat4 * mat4, the rigid
-// inverse) are called. The general and affine inverses have x86 kernels only.
+// inverse, the general 4x4 inverse) are called. The affine inverse has an x86 kernel only.
 #if XFORM_SIMD_LEVEL >= 1 && defined(__ARM_NEON) && defined(__aarch64__) && (defined(__GNUC__) || defined(__clang__))
 #define XFORM_SIMD_NEON 1
 #else

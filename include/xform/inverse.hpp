@@ -77,7 +77,7 @@ XFORM_HD constexpr mat4<T> inverse_scalar(const mat4<T>& m) noexcept {
     const adjugate4<T> a = adjugate(m);
     return a.adj * (T(1) / a.det);
 }
-#if XFORM_SIMD_X86
+#if XFORM_SIMD_KERNELS
 XFORM_INLINE mat4<float> inverse_simd(const mat4<float>& m) noexcept {
     mat4<float> r(uninit);
     simd::mat4_inverse(m.data(), r.data());
@@ -130,7 +130,7 @@ XFORM_HD inline typename M::value_type frobenius_unscaled(const M& m) noexcept {
 /// Inverse by the adjugate; accuracy, range and singular input as for the 2x2 inverse.
 template <class T>
 [[nodiscard]] XFORM_HD XFORM_INLINE constexpr mat4<T> inverse(const mat4<T>& m) noexcept {
-#if XFORM_SIMD_X86
+#if XFORM_SIMD_KERNELS
     if constexpr (std::is_same_v<T, float>)
         if (!XFORM_IS_CONSTANT_EVALUATED()) return detail::inverse_simd(m);
 #endif

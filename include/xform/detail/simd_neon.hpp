@@ -1,19 +1,21 @@
-// xform: internals. The aarch64 kernels: mat4 * vec4, mat4 * mat4 and the rigid inverse on
-// 128-bit NEON registers.
+// xform: internals. The aarch64 kernels: mat4 * vec4, mat4 * mat4, the general and the rigid
+// 4x4 inverse, on 128-bit NEON registers.
 //
 // Included by mat.hpp; compiled only where XFORM_SIMD_NEON (config.hpp) is 1: 64-bit Arm with GCC
-// or Clang. They are written in the compilers' vector extensions, not <arm_neon.h>. A splat
-// multiplied into an accumulator compiles to one by-element fmla (`fmla v.4s, a.4s, b.s[k]`). The
-// zip shuffles compile to zip1 and zip2.
+// or Clang. They are written in the compilers' vector extensions, not <arm_neon.h>: a splat
+// multiplied into an accumulator compiles to one by-element fmla (`fmla v.4s, a.4s, b.s[k]`), and
+// the shuffles are the ones NEON has as single instructions (zip1, zip2, ext, rev64, dup).
 //
-// Only the kernels that pay on aarch64 are here. It has no machine to time on, so what pays is
-// judged by llvm-mca's models of three cores (docs/performance.md, "aarch64"):
-// - GCC 12 already vectorizes the scalar mat4 * mat4 and mat4 * vec4 into by-element fmla; Clang
+// Only the kernels that pay on aarch64 are here. With no Arm machine to time them on, what pays
+// is judged by llvm-mca's models of three cores (scripts/mca-aarch64.sh; docs/performance.md,
+// "aarch64"):
+// - GCC 12 vectorizes the scalar mat4 * mat4 and mat4 * vec4 into by-element fmla already; Clang
 //   16 vectorizes them without fusing, with scalar loads;
-// - the scalar quaternion product compiles to tbl shuffles with both compilers (quat.hpp takes its
-//   vector-extension kernel on aarch64 too);
-// - a port of the 128-bit 4x4 inverse and the quaternion rotation modeled slower than the scalar
-//   code, so neither is here.
+// - the scalar adjugate is about 110 scalar instructions with both compilers, the kernel 65-70;
+// - the scalar quaternion product compiles to tbl shuffles with both compilers (quat.hpp takes
+//   its vector-extension kernel on aarch64 too);
+// - ports of the x86 quaternion rotation and quaternion-to-matrix kernels modeled slower than
+//   the scalar code or no faster, so neither runs here.
 //
 // Nothing here is public API. The public functions keep the scalar code as the reference, always
 // compiled, and call a kernel only for float, only at run time (XFORM_IS_CONSTANT_EVALUATED()).
@@ -79,6 +81,49 @@ XFORM_INLINE void mat4_mul(const float* a, const float* b, float* out) noexcept 
         r[j] = a3 * splat<3>(x) + c;
     }
     for (int j = 0; j < 4; ++j) store4(out + 4 * j, r[j]);
+}
+
+/// out = the inverse of m by the adjugate, as detail::adjugate (inverse.hpp) computes it, in the
+/// x86 128-bit kernel's layout (detail/simd_mat4.hpp) with every shuffle a zip, ext or rev64:
+/// P_k = (c_k, c_k, a_k, a_k) and Q_k = (d_k, d_k, b_k, b_k) from the zips of (c, a) and (d, b),
+/// so F_kl = P_k Q_l - P_l Q_k holds the minors (t_kl, t_kl, s_kl, s_kl); the cofactor factors
+/// (b_k, a_k, d_k, c_k) from the same zips; each vector below one column of the adjugate; det =
+/// row 0 of m times column 0; one division; four products. 20 shuffles, 12 + 12 multiply(-add)s
+/// for the minors and cofactors, 4 sign flips, 3 for det. The minors and cofactors are written as
+/// the scalar expressions are, so the compiler contracts them alike.
+XFORM_INLINE void mat4_inverse(const float* m, float* out) noexcept {
+    const f32x4 a = load4(m), b = load4(m + 4), c = load4(m + 8), d = load4(m + 12);
+    const f32x4 x = __builtin_shufflevector(c, a, 0, 4, 1, 5);   // (c.x, a.x, c.y, a.y): zip1
+    const f32x4 xh = __builtin_shufflevector(c, a, 2, 6, 3, 7);  // (c.z, a.z, c.w, a.w): zip2
+    const f32x4 y = __builtin_shufflevector(d, b, 0, 4, 1, 5);   // (d.x, b.x, d.y, b.y)
+    const f32x4 yh = __builtin_shufflevector(d, b, 2, 6, 3, 7);  // (d.z, b.z, d.w, b.w)
+    const f32x4 px = __builtin_shufflevector(x, x, 0, 0, 1, 1), py = __builtin_shufflevector(x, x, 2, 2, 3, 3);
+    const f32x4 pz = __builtin_shufflevector(xh, xh, 0, 0, 1, 1), pw = __builtin_shufflevector(xh, xh, 2, 2, 3, 3);
+    const f32x4 qx = __builtin_shufflevector(y, y, 0, 0, 1, 1), qy = __builtin_shufflevector(y, y, 2, 2, 3, 3);
+    const f32x4 qz = __builtin_shufflevector(yh, yh, 0, 0, 1, 1), qw = __builtin_shufflevector(yh, yh, 2, 2, 3, 3);
+    const f32x4 f01 = px * qy - py * qx, f02 = px * qz - pz * qx, f03 = px * qw - pw * qx;
+    const f32x4 f12 = py * qz - pz * qy, f13 = py * qw - pw * qy, f23 = pz * qw - pw * qz;
+    // (b_k, a_k, d_k, c_k): the zip of (y, x) is (d_k, c_k, b_k, a_k), its halves swapped (ext).
+    const f32x4 kx = __builtin_shufflevector(y, x, 0, 4, 1, 5), ky = __builtin_shufflevector(y, x, 2, 6, 3, 7);
+    const f32x4 kz = __builtin_shufflevector(yh, xh, 0, 4, 1, 5), kw = __builtin_shufflevector(yh, xh, 2, 6, 3, 7);
+    const f32x4 xs = __builtin_shufflevector(kx, kx, 2, 3, 0, 1), ys = __builtin_shufflevector(ky, ky, 2, 3, 0, 1);
+    const f32x4 zs = __builtin_shufflevector(kz, kz, 2, 3, 0, 1), ws = __builtin_shufflevector(kw, kw, 2, 3, 0, 1);
+    using u32x4 = unsigned __attribute__((vector_size(16)));
+    constexpr unsigned n = 0x80000000u;  // the sign bit: xor negates exactly
+    const u32x4 odd = {0, n, 0, n}, even = {n, 0, n, 0};
+    const f32x4 c0 = reinterpret_cast<f32x4>(reinterpret_cast<u32x4>(ys * f23 - zs * f13 + ws * f12) ^ odd);
+    const f32x4 c1 = reinterpret_cast<f32x4>(reinterpret_cast<u32x4>(xs * f23 - zs * f03 + ws * f02) ^ even);
+    const f32x4 c2 = reinterpret_cast<f32x4>(reinterpret_cast<u32x4>(xs * f13 - ys * f03 + ws * f01) ^ odd);
+    const f32x4 c3 = reinterpret_cast<f32x4>(reinterpret_cast<u32x4>(xs * f12 - ys * f02 + zs * f01) ^ even);
+    // det = row 0 of m . column 0 of the adjugate; row 0 = (a.x, b.x, c.x, d.x) is xs's pairs swapped.
+    f32x4 p = __builtin_shufflevector(xs, xs, 1, 0, 3, 2) * c0;
+    p = p + __builtin_shufflevector(p, p, 2, 3, 0, 1);
+    p = p + __builtin_shufflevector(p, p, 1, 0, 3, 2);
+    const float inv_det = 1.0f / p[0];
+    store4(out, c0 * inv_det);
+    store4(out + 4, c1 * inv_det);
+    store4(out + 8, c2 * inv_det);
+    store4(out + 12, c3 * inv_det);
 }
 
 /// out = the rigid inverse of m, (R^T, -R^T t), as inverse.hpp's rigid_inverse: R's transpose by
