@@ -102,7 +102,9 @@ template <class T>
 /// b permuted (w, z, y, x) with the signs of the scalar terms, then a.w b, a.y and a.z times their
 /// permutations added in the scalar path's order. Clang contracts `p * q + r` within one
 /// expression, as it contracts the scalar form (the first product fused with the second as its
-/// addend, then each further product): bitwise the scalar path's result, fused or not.
+/// addend, then each further product): bitwise the scalar path's result, fused or not. GCC
+/// (aarch64) contracts its packed scalar product otherwise: there the two agree within 1 eps of
+/// sum |a_i b_j| (tests/test_simd.cpp).
 [[nodiscard]] XFORM_INLINE quat<float> mul_simd(const quat<float>& a, const quat<float>& b) noexcept {
     using v4 = float __attribute__((vector_size(16)));
     using v4u = unsigned __attribute__((vector_size(16)));
@@ -204,11 +206,14 @@ template <class T>
 }
 
 // Whether `rotate(quat<float>, vec3<float>)` runs the 128-bit kernel below (x86 SIMD levels, GCC
-// and Clang).
+// and Clang). Defined before xform is included, 1 compiles the kernel elsewhere too, wherever GCC
+// or Clang has vector extensions (scripts/mca_aarch64_loops.cpp models it so on aarch64).
+#if !defined(XFORM_SIMD_QUAT_ROTATE)
 #if XFORM_SIMD_X86
 #define XFORM_SIMD_QUAT_ROTATE 1
 #else
 #define XFORM_SIMD_QUAT_ROTATE 0
+#endif
 #endif
 
 namespace detail {

@@ -74,10 +74,14 @@ XFORM_HD XFORM_COLD quat<T> normalize_cold(const quat<T>& q) noexcept {
 } // namespace detail
 
 // Whether `to_mat3(quat<float>)` runs the 128-bit kernel below (every x86 level, GCC and Clang).
+// Defined before xform is included, 1 compiles the kernel elsewhere too, wherever GCC or Clang
+// has vector extensions (scripts/mca_aarch64_loops.cpp models it so on aarch64).
+#if !defined(XFORM_SIMD_QUAT_TO_MAT3)
 #if XFORM_SIMD_X86
 #define XFORM_SIMD_QUAT_TO_MAT3 1
 #else
 #define XFORM_SIMD_QUAT_TO_MAT3 0
+#endif
 #endif
 
 #if XFORM_SIMD_QUAT_TO_MAT3
