@@ -47,11 +47,21 @@
 #else
 #define XFORM_SIMD_X86 0
 #endif
-// XFORM_SIMD_NEON: the level is neon on 64-bit Arm with GCC or Clang, so the aarch64 kernels of
-// detail/simd_neon.hpp (the compilers' vector extensions, no <arm_neon.h>) are compiled.
+// XFORM_VECTOR_SHUFFLE: the compiler has GCC's vector extensions and __builtin_shufflevector
+// (Clang, GCC 12 and later), in which the kernels that need no intrinsics header are written: the
+// aarch64 set, and on x86 the 256-bit product, the 512-bit inverse, the quaternion product,
+// rotation and quaternion-to-matrix kernels. Where it is 0 (GCC 11 and older, MSVC) those
+// operations take the scalar path or, on x86, the SSE2 intrinsics kernel of the same operation.
+#if defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 12)
+#define XFORM_VECTOR_SHUFFLE 1
+#else
+#define XFORM_VECTOR_SHUFFLE 0
+#endif
+// XFORM_SIMD_NEON: the level is neon on 64-bit Arm with GCC 12+ or Clang, so the aarch64 kernels
+// of detail/simd_neon.hpp (the compilers' vector extensions, no <arm_neon.h>) are compiled.
 // XFORM_SIMD_KERNELS: either; the kernels both sets provide (mat4 * vec4, mat4 * mat4, the rigid
 // inverse, the general 4x4 inverse) are called. The affine inverse has an x86 kernel only.
-#if XFORM_SIMD_LEVEL >= 1 && defined(__ARM_NEON) && defined(__aarch64__) && (defined(__GNUC__) || defined(__clang__))
+#if XFORM_SIMD_LEVEL >= 1 && defined(__ARM_NEON) && defined(__aarch64__) && XFORM_VECTOR_SHUFFLE
 #define XFORM_SIMD_NEON 1
 #else
 #define XFORM_SIMD_NEON 0

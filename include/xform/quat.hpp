@@ -80,8 +80,9 @@ template <class T>
 // Whether `quat<float> * quat<float>` runs the 128-bit kernel below: with Clang at the x86 SIMD
 // levels, which leaves the scalar product scalar (2.3 ns against GCC's packed 1.06 in the same
 // benchmark); GCC packs the scalar product itself there. On aarch64 with both compilers: GCC 12
-// and Clang 16 pack the scalar product with tbl shuffles and moves (23 and 24 instructions;
-// llvm-mca 18.2 and 21.1 cycles on the tsv110 model), where this kernel is 15 (11.2).
+// and Clang 16 pack the scalar product with tbl shuffles and moves, where the kernel takes
+// 1.6-7.7x fewer llvm-mca cycles on the neoverse-n2, cortex-a57 and apple-a14 models
+// (docs/performance.md, "aarch64").
 #if (XFORM_SIMD_X86 && defined(__clang__)) || XFORM_SIMD_NEON
 #define XFORM_SIMD_QUAT_PRODUCT 1
 #else
@@ -206,14 +207,18 @@ template <class T>
 }
 
 // Whether `rotate(quat<float>, vec3<float>)` runs the 128-bit kernel below (x86 SIMD levels, GCC
-// and Clang). Defined before xform is included, 1 compiles the kernel elsewhere too, wherever GCC
-// or Clang has vector extensions (scripts/mca_aarch64_loops.cpp models it so on aarch64).
+// 12+ and Clang). Defined to 1 before xform is included, it compiles the kernel on other targets
+// too (scripts/mca_aarch64_loops.cpp models it so on aarch64); that is honoured only at a SIMD
+// level (never with XFORM_NO_SIMD or in CUDA) and with XFORM_VECTOR_SHUFFLE, else it is 0.
 #if !defined(XFORM_SIMD_QUAT_ROTATE)
-#if XFORM_SIMD_X86
+#if XFORM_SIMD_X86 && XFORM_VECTOR_SHUFFLE
 #define XFORM_SIMD_QUAT_ROTATE 1
 #else
 #define XFORM_SIMD_QUAT_ROTATE 0
 #endif
+#elif XFORM_SIMD_QUAT_ROTATE && (XFORM_SIMD_LEVEL == 0 || !XFORM_VECTOR_SHUFFLE)
+#undef XFORM_SIMD_QUAT_ROTATE
+#define XFORM_SIMD_QUAT_ROTATE 0
 #endif
 
 namespace detail {

@@ -73,15 +73,19 @@ XFORM_HD XFORM_COLD quat<T> normalize_cold(const quat<T>& q) noexcept {
 }
 } // namespace detail
 
-// Whether `to_mat3(quat<float>)` runs the 128-bit kernel below (every x86 level, GCC and Clang).
-// Defined before xform is included, 1 compiles the kernel elsewhere too, wherever GCC or Clang
-// has vector extensions (scripts/mca_aarch64_loops.cpp models it so on aarch64).
+// Whether `to_mat3(quat<float>)` runs the 128-bit kernel below (every x86 level, GCC 12+ and
+// Clang). Defined to 1 before xform is included, it compiles the kernel on other targets too
+// (scripts/mca_aarch64_loops.cpp models it so on aarch64); that is honoured only at a SIMD level
+// (never with XFORM_NO_SIMD or in CUDA) and with XFORM_VECTOR_SHUFFLE, else it is 0.
 #if !defined(XFORM_SIMD_QUAT_TO_MAT3)
-#if XFORM_SIMD_X86
+#if XFORM_SIMD_X86 && XFORM_VECTOR_SHUFFLE
 #define XFORM_SIMD_QUAT_TO_MAT3 1
 #else
 #define XFORM_SIMD_QUAT_TO_MAT3 0
 #endif
+#elif XFORM_SIMD_QUAT_TO_MAT3 && (XFORM_SIMD_LEVEL == 0 || !XFORM_VECTOR_SHUFFLE)
+#undef XFORM_SIMD_QUAT_TO_MAT3
+#define XFORM_SIMD_QUAT_TO_MAT3 0
 #endif
 
 #if XFORM_SIMD_QUAT_TO_MAT3

@@ -38,10 +38,11 @@ XFORM_INLINE void mat4_mul_vec4(const float* m, const float* v, float* out) noex
 }
 
 /// out = a * b (b applies first); out may alias a or b (every input is read before the stores).
-/// 256-bit at the avx2 and avx512 levels, in vector extensions rather than intrinsics: the AVX
+/// 256-bit at the avx2 and avx512 levels (with XFORM_VECTOR_SHUFFLE, else the 128-bit form), in
+/// vector extensions rather than intrinsics: the AVX
 /// intrinsics need <immintrin.h>, about 450 ms of parsing in every translation unit with GCC 12.
 XFORM_INLINE void mat4_mul(const float* a, const float* b, float* out) noexcept {
-#if XFORM_SIMD_LEVEL >= 3
+#if XFORM_SIMD_LEVEL >= 3 && XFORM_VECTOR_SHUFFLE
     // Two columns of the result per 256-bit register, in the compilers' vector extensions (GCC and
     // Clang: no <immintrin.h>): a's columns copied into both 128-bit halves, b[j][k] splat within
     // half j, then one product and three multiply-adds (fused as the scalar path is: by the
@@ -108,7 +109,7 @@ XFORM_INLINE void mat4_mul(const float* a, const float* b, float* out) noexcept 
 /// two multiply pipes and measured slower (6.2 against 5.5 ns an inverse, where the 256-bit form
 /// takes 4.4 and the 512-bit 3.2, in one run).
 XFORM_INLINE void mat4_inverse(const float* m, float* out) noexcept {
-#if XFORM_SIMD_LEVEL >= 4 && defined(__AVX512F__)
+#if XFORM_SIMD_LEVEL >= 4 && defined(__AVX512F__) && XFORM_VECTOR_SHUFFLE
     f32x16 v;
     std::memcpy(&v, m, sizeof v);  // lanes 0-3: a, 4-7: b, 8-11: c, 12-15: d
     // Within each group of four lanes: P_k = (c_k, c_k, a_k, a_k), Q_k = (d_k, d_k, b_k, b_k), so
@@ -145,7 +146,7 @@ XFORM_INLINE void mat4_inverse(const float* m, float* out) noexcept {
     // through memory with GCC 12, a store-forwarding stall that doubled the time).
     const f32x16 r = adj * (1.0f / p[0]);
     std::memcpy(out, &r, sizeof r);
-#elif XFORM_SIMD_LEVEL >= 3 && defined(__AVX2__) && defined(__FMA__)
+#elif XFORM_SIMD_LEVEL >= 3 && defined(__AVX2__) && defined(__FMA__) && XFORM_VECTOR_SHUFFLE
     // The rows of the adjugate, two per 256-bit register, then a transpose. x = [a | c] and
     // y = [b | d] give the factors, xs = [c | a] and ys = [d | b] the minors, as (t | s), so that
     // every permute stays within its 128-bit half (vpermilps): rows 0 and 2 are

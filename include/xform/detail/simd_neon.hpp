@@ -2,7 +2,7 @@
 // 4x4 inverse, on 128-bit NEON registers.
 //
 // Included by mat.hpp; compiled only where XFORM_SIMD_NEON (config.hpp) is 1: 64-bit Arm with GCC
-// or Clang. They are written in the compilers' vector extensions, not <arm_neon.h>: a splat
+// 12+ or Clang (XFORM_VECTOR_SHUFFLE). They are written in the compilers' vector extensions, not <arm_neon.h>: a splat
 // multiplied into an accumulator compiles to one by-element fmla (`fmla v.4s, a.4s, b.s[k]`), and
 // the shuffles are the ones NEON has as single instructions (zip1, zip2, ext, rev64, dup).
 //
@@ -11,16 +11,20 @@
 // "aarch64"):
 // - GCC 12 vectorizes the scalar mat4 * mat4 and mat4 * vec4 into by-element fmla already; Clang
 //   16 vectorizes them without fusing, with scalar loads;
-// - the scalar adjugate is about 110 scalar instructions with both compilers, the kernel 65-70;
+// - the scalar adjugate is 112 (GCC) and 131 (Clang) instructions, the kernel 65-70;
 // - the scalar quaternion product compiles to tbl shuffles with both compilers (quat.hpp takes
 //   its vector-extension kernel on aarch64 too);
-// - ports of the x86 quaternion rotation and quaternion-to-matrix kernels modeled slower than
-//   the scalar code or no faster, so neither runs here.
+// - a port of the x86 quaternion rotation kernel models 2.7-5.7x slower than the scalar code on
+//   every model; one of the quaternion-to-matrix kernel 1.06-1.27x faster on neoverse-n2 and
+//   apple-a14 but 1.7-2.5x slower on cortex-a57. Neither runs here.
 //
 // Nothing here is public API. The public functions keep the scalar code as the reference, always
 // compiled, and call a kernel only for float, only at run time (XFORM_IS_CONSTANT_EVALUATED()).
-// Products are written as `a * b + c` in one expression, so each compiler contracts the kernel as
-// it contracts the scalar path (GCC across statements, Clang within one expression).
+// Products are written as `a * b + c` in one expression, as the scalar expressions are; whether a
+// kernel is then bitwise its scalar path depends on how the compiler contracts the scalar code,
+// which tests/test_simd.cpp checks per compiler: GCC's products and Clang's adjugate and rigid
+// translation are bitwise; Clang leaves the scalar products unfused (most results differ, within
+// contraction) and GCC contracts the scalar adjugate otherwise (within the adjugate bound).
 #ifndef XFORM_DETAIL_SIMD_NEON_HPP
 #define XFORM_DETAIL_SIMD_NEON_HPP
 
@@ -31,9 +35,10 @@
 #if XFORM_SIMD_NEON
 
 // Whether `mat4 * mat4` calls the kernel: Clang leaves the scalar product unfused, with 16 scalar
-// loads (43 instructions; llvm-mca 20.7 cycles a product on the tsv110 model), where the kernel
-// is 23 (10.2). GCC's own vectorization of the scalar product is the kernel's code or better
-// (8.2 cycles), as on x86 at the avx2 level.
+// loads (43 instructions; llvm-mca 16.6 / 42.1 / 14.2 cycles a product on the neoverse-n2,
+// cortex-a57 and apple-a14 models), where the kernel is 23 (10.2 / 18.3 / 6.2). GCC's own
+// vectorization of the scalar product is the kernel's code or better (23 instructions, 10.1 /
+// 16.2 / 5.5 cycles), as on x86 at the avx2 level.
 #if defined(__clang__)
 #define XFORM_SIMD_MAT4_PRODUCT 1
 #else
@@ -90,7 +95,8 @@ XFORM_INLINE void mat4_mul(const float* a, const float* b, float* out) noexcept 
 /// (b_k, a_k, d_k, c_k) from the same zips; each vector below one column of the adjugate; det =
 /// row 0 of m times column 0; one division; four products. 20 shuffles, 12 + 12 multiply(-add)s
 /// for the minors and cofactors, 4 sign flips, 3 for det. The minors and cofactors are written as
-/// the scalar expressions are, so the compiler contracts them alike.
+/// the scalar expressions are: Clang contracts them alike (the adjugate is bitwise the scalar
+/// one), GCC contracts the scalar adjugate otherwise (within the bound of tests/test_simd.cpp).
 XFORM_INLINE void mat4_inverse(const float* m, float* out) noexcept {
     const f32x4 a = load4(m), b = load4(m + 4), c = load4(m + 8), d = load4(m + 12);
     const f32x4 x = __builtin_shufflevector(c, a, 0, 4, 1, 5);   // (c.x, a.x, c.y, a.y): zip1
