@@ -1,4 +1,5 @@
-// The x86 SIMD kernels (include/xform/detail/simd*.hpp) against the scalar reference paths they
+// The SIMD kernels (x86: include/xform/detail/simd*.hpp; aarch64: detail/simd_neon.hpp; the
+// quaternion kernels of quat.hpp and rotation.hpp) against the scalar reference paths they
 // replace at run time (detail::mul_scalar in mat.hpp, detail::inverse_scalar in inverse.hpp),
 // called directly, and against long double references: seeded random inputs, then edge inputs
 // (zeros, NaN, infinity, subnormals, singular matrices). Built at every level: where the level
@@ -8,14 +9,16 @@
 // product then fused multiply-adds where the target has FMA. Where no fusion is possible
 // (xt::kMayFuse false: SSE2, SSE4) they must be bitwise equal; where it is, the scalar path may
 // be contracted otherwise (Clang contracts only within one expression) and the bound is stated in
-// eps of the summed magnitudes (XT_EXPECT_EQ_UP_TO_FMA). GCC 12 at -O2 with FMA contracts the
-// scalar path exactly as the kernels fuse: there the count of differing results is 0 (printed).
+// eps of the summed magnitudes (XT_EXPECT_EQ_UP_TO_FMA). The count of differing results is
+// printed; where a compiler is documented to contract the scalar path as the kernel fuses (GCC 12
+// or Clang 16, optimizing: kDocumentedContraction), it is asserted to be 0.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include <xform/inverse.hpp>
 #include <xform/mat.hpp>
@@ -34,6 +37,21 @@ using ld = long double;
 constexpr float kNan = std::numeric_limits<float>::quiet_NaN();
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr float kSub = std::numeric_limits<float>::denorm_min() * 1000;  // a subnormal
+
+// Where a kernel is documented bitwise its scalar path under FMA, that is a fact about how GCC 12
+// and Clang 16 contract the scalar code when optimizing; kDocumentedContraction says the build is
+// one of those, so the tests assert the documented counts of differing results (0) there and only
+// print them elsewhere (another compiler version, -O0). kClang tells the two apart.
+#if defined(__clang__)
+constexpr bool kClang = true;
+#else
+constexpr bool kClang = false;
+#endif
+#if defined(__OPTIMIZE__) && ((defined(__clang__) && __clang_major__ == 16) || (!defined(__clang__) && defined(__GNUC__) && __GNUC__ == 12))
+constexpr bool kDocumentedContraction = true;
+#else
+constexpr bool kDocumentedContraction = false;
+#endif
 
 // The level the macros of config.hpp should select, spelled out independently.
 const char* expected_level() {
@@ -65,6 +83,23 @@ v4 random_v4(xt::rng& r) {
 }
 
 bool same_bits(const float* a, const float* b, int n) { return std::memcmp(a, b, sizeof(float) * static_cast<std::size_t>(n)) == 0; }
+
+// The public function returns its kernel's result, bit for bit, on 1000 generated inputs. That
+// shows the dispatch only on the inputs where the kernel and the scalar path differ, so their
+// number is printed; where there are none (a kernel bitwise its scalar path under this
+// compiler), KernelSelectionIsTheDocumentedOne asserts the selection macro instead.
+template <class Gen, class Public, class Kernel, class Scalar>
+void expect_public_returns_the_kernel(const char* name, Gen gen, Public pub, Kernel kernel, Scalar scalar) {
+    int telling = 0;
+    for (int i = 0; i < 1000; ++i) {
+        const auto in = gen();
+        const auto p = pub(in), k = kernel(in), sc = scalar(in);
+        ASSERT_EQ(std::memcmp(&p, &k, sizeof p), 0) << name << ": the public function is not the kernel on input " << i;
+        telling += std::memcmp(&k, &sc, sizeof k) != 0 ? 1 : 0;
+    }
+    std::printf("[measured] %s (%s) returns the kernel's result on 1000 inputs, %d of which tell it from the scalar path\n", name,
+                xform::simd_level_name, telling);
+}
 
 #if XFORM_SIMD_KERNELS
 // Per component: the magnitudes summed in (a * b)[j][i], sum_k |a[k][i] b[j][k]|.
@@ -138,12 +173,57 @@ int count_nan(const m4& m) {
 
 TEST(Simd, LevelNameIsTheOneTheTargetMacrosSelect) {
     EXPECT_EQ(std::string(xform::simd_level_name), std::string(expected_level()));
-    std::printf("[measured] simd level: %s (XFORM_SIMD_LEVEL %d, x86 kernels %s)\n", xform::simd_level_name, XFORM_SIMD_LEVEL,
-                XFORM_SIMD_X86 ? "on" : "off");
+    std::printf("[measured] simd level: %s (XFORM_SIMD_LEVEL %d, x86 kernels %s, aarch64 kernels %s)\n", xform::simd_level_name,
+                XFORM_SIMD_LEVEL, XFORM_SIMD_X86 ? "on" : "off", XFORM_SIMD_NEON ? "on" : "off");
 #if defined(XFORM_NO_SIMD)
     EXPECT_EQ(XFORM_SIMD_LEVEL, 0);
     EXPECT_EQ(XFORM_SIMD_X86, 0);
+    EXPECT_EQ(XFORM_SIMD_NEON, 0);
+    EXPECT_EQ(XFORM_SIMD_KERNELS, 0);
 #endif
+}
+
+// Which kernels run, spelled out from the compiler and target as the headers document it, so a
+// change to the selection (or to the detection of __builtin_shufflevector, XFORM_VECTOR_SHUFFLE)
+// fails here even where a kernel is bitwise its scalar path and no result could tell them apart.
+TEST(Simd, KernelSelectionIsTheDocumentedOne) {
+#if defined(__clang__)
+    constexpr bool clang = true, shuffle = true;
+#elif defined(__GNUC__)
+    constexpr bool clang = false, shuffle = __GNUC__ >= 12;
+#else
+    constexpr bool clang = false, shuffle = false;
+#endif
+#if defined(XFORM_NO_SIMD) || defined(__CUDACC__)
+    constexpr bool x86 = false, arm = false;
+#elif defined(__aarch64__) && defined(__ARM_NEON)
+    constexpr bool x86 = false, arm = true;
+#elif (defined(__SSE2__) || defined(_M_X64)) && !defined(__ARM_NEON)
+    constexpr bool x86 = true, arm = false;
+#else
+    constexpr bool x86 = false, arm = false;
+#endif
+    EXPECT_EQ(XFORM_VECTOR_SHUFFLE != 0, shuffle);
+    EXPECT_EQ(XFORM_SIMD_X86 != 0, x86);
+    EXPECT_EQ(XFORM_SIMD_NEON != 0, arm && shuffle);
+    EXPECT_EQ(XFORM_SIMD_KERNELS != 0, x86 || (arm && shuffle));
+    EXPECT_EQ(XFORM_SIMD_QUAT_PRODUCT != 0, (x86 && clang) || (arm && shuffle));
+    EXPECT_EQ(XFORM_SIMD_QUAT_ROTATE != 0, x86 && shuffle);
+    EXPECT_EQ(XFORM_SIMD_QUAT_TO_MAT3 != 0, x86 && shuffle);
+#if XFORM_SIMD_KERNELS
+    // mat4 * mat4: every x86 level but GCC's avx2 and avx512 (which vectorize the scalar product
+    // better); on aarch64 Clang only.
+    const bool gcc_wide = !clang && XFORM_SIMD_LEVEL >= 3;
+    EXPECT_EQ(XFORM_SIMD_MAT4_PRODUCT != 0, x86 ? !gcc_wide : clang);
+#endif
+    std::printf("[measured] simd kernels (%s): mat4 product %s, quat product %s, rotate %s, quat -> mat3 %s\n",
+                xform::simd_level_name,
+#if XFORM_SIMD_KERNELS
+                XFORM_SIMD_MAT4_PRODUCT ? "on" : "off",
+#else
+                "off",
+#endif
+                XFORM_SIMD_QUAT_PRODUCT ? "on" : "off", XFORM_SIMD_QUAT_ROTATE ? "on" : "off", XFORM_SIMD_QUAT_TO_MAT3 ? "on" : "off");
 }
 
 // Constant evaluation takes the scalar path (the public functions stay constexpr at every level).
@@ -182,20 +262,28 @@ TEST(Simd, PublicFunctionsAreTheScalarPathsWithoutKernels) {
 // The public functions take the kernels at run time.
 TEST(Simd, PublicFunctionsCallTheKernelsAtRunTime) {
     xt::rng r(1);
+    using mv = std::pair<m4, v4>;
+    // mat4 * mat4 takes the kernel where it pays (XFORM_SIMD_MAT4_PRODUCT: not with GCC at avx2
+    // and avx512, or on aarch64, where GCC vectorizes the scalar product better).
+#if XFORM_SIMD_MAT4_PRODUCT
+    using mm = std::pair<m4, m4>;
+    expect_public_returns_the_kernel(
+        "mat4 * mat4", [&] { return mm(random_m4(r), random_m4(r)); }, [](const mm& x) { return x.first * x.second; },
+        [](const mm& x) { return xform::detail::mul_simd(x.first, x.second); },
+        [](const mm& x) { return xform::detail::mul_scalar(x.first, x.second); });
+#else
     for (int i = 0; i < 100; ++i) {
-        const m4 a = random_m4(r), b = random_m4(r);
-        const v4 v = random_v4(r);
-        // mat4 * mat4 takes the kernel where it pays (XFORM_SIMD_MAT4_PRODUCT: not with GCC at
-        // avx2 and avx512, which vectorizes the scalar product better), the scalar path otherwise.
-        const m4 p = a * b, ps = XFORM_SIMD_MAT4_PRODUCT ? xform::detail::mul_simd(a, b) : xform::detail::mul_scalar(a, b);
-        const v4 q = a * v, qs = xform::detail::mul_simd(a, v);
-        const m4 g = xform::rigid_inverse(a), gs = xform::detail::rigid_inverse_simd(a);
+        const m4 a = random_m4(r), b = random_m4(r), p = a * b, ps = xform::detail::mul_scalar(a, b);
         EXPECT_TRUE(same_bits(p.data(), ps.data(), 16));
-        EXPECT_TRUE(same_bits(q.data(), qs.data(), 4));
-        EXPECT_TRUE(same_bits(g.data(), gs.data(), 16));
-        const m4 x = xform::inverse(a), xs = xform::detail::inverse_simd(a);
-        EXPECT_TRUE(same_bits(x.data(), xs.data(), 16));
     }
+#endif
+    expect_public_returns_the_kernel(
+        "mat4 * vec4", [&] { return mv(random_m4(r), random_v4(r)); }, [](const mv& x) { return x.first * x.second; },
+        [](const mv& x) { return xform::detail::mul_simd(x.first, x.second); },
+        [](const mv& x) { return xform::detail::mul_scalar(x.first, x.second); });
+    expect_public_returns_the_kernel(
+        "inverse(mat4)", [&] { return random_m4(r); }, [](const m4& x) { return xform::inverse(x); },
+        [](const m4& x) { return xform::detail::inverse_simd(x); }, [](const m4& x) { return xform::detail::inverse_scalar(x); });
 }
 
 // The product is within 2 eps of sum_k |a_ik b_kj| of the exact one (4 terms: 3 roundings after
@@ -222,7 +310,11 @@ TEST(Simd, Mat4ProductMatchesTheScalarReference) {
     std::printf("[measured] simd mat4 * mat4 (%s): %d of 20000 differ from the scalar path; worst %.3Lf eps of sum |a b|\n",
                 xform::simd_level_name, differing, worst_ref);
     EXPECT_LE(worst_ref, 2.0L);
-    if (!xt::kMayFuse) {
+    // Bitwise where nothing can fuse, and under GCC's contraction of the scalar product for the
+    // 128-bit kernels (x86 below avx2, aarch64); not the 256-bit form, nor under Clang, which
+    // leaves the scalar product unfused.
+    const bool wide = XFORM_SIMD_X86 && XFORM_SIMD_LEVEL >= 3 && XFORM_VECTOR_SHUFFLE;
+    if (!xt::kMayFuse || (kDocumentedContraction && !kClang && !wide)) {
         EXPECT_EQ(differing, 0);
     }
 }
@@ -248,7 +340,8 @@ TEST(Simd, Mat4TimesVec4MatchesTheScalarReference) {
     std::printf("[measured] simd mat4 * vec4 (%s): %d of 20000 differ from the scalar path; worst %.3Lf eps of sum |a v|\n",
                 xform::simd_level_name, differing, worst_ref);
     EXPECT_LE(worst_ref, 2.0L);
-    if (!xt::kMayFuse) {
+    // Bitwise where nothing can fuse, and under GCC's contraction (x86 and aarch64).
+    if (!xt::kMayFuse || (kDocumentedContraction && !kClang)) {
         EXPECT_EQ(differing, 0);
     }
 }
@@ -358,9 +451,11 @@ TEST(Simd, QuatProductMatchesTheScalarProduct) {
                     << "special " << sp << " at " << c << ", component " << k << ": " << gs[k] << " vs " << gr[k];
             }
         }
-    const q4 a = random_q(-1, 1), b = random_q(-1, 1);
-    const q4 p = a * b, ps = xform::detail::mul_simd(a, b);
-    EXPECT_TRUE(std::memcmp(&p, &ps, sizeof p) == 0) << "operator* takes the kernel";
+    using qq = std::pair<q4, q4>;
+    expect_public_returns_the_kernel(
+        "quat * quat", [&] { return qq(random_q(-1, 1), random_q(-1, 1)); }, [](const qq& x) { return x.first * x.second; },
+        [](const qq& x) { return xform::detail::mul_simd(x.first, x.second); },
+        [](const qq& x) { return xform::detail::mul_scalar(x.first, x.second); });
     std::printf("[measured] simd quat * quat (%s): %s the scalar path (%d of 20000 random pairs differ, by at most %.3Lf eps of "
                 "sum |a b|); worst %.3Lf eps of sum |a b| against long double\n",
                 xform::simd_level_name, bitwise ? "bitwise" : "within contraction of", differing, worst_vs_scalar, worst);
@@ -438,9 +533,12 @@ TEST(Simd, QuatRotateMatchesTheScalarRotate) {
                             (std::isfinite(gs[k]) && std::isfinite(gr[k]) && std::fabs(L(gs[k]) - L(gr[k])) <= tol))
                     << "special " << sp << " at " << c << ", component " << k << ": " << gs[k] << " vs " << gr[k];
         }
-    const q4 q = xt::from_ld<float>(r.unit_quat());
-    const v3 v = rv(1), p = xform::rotate(q, v), ps = xform::detail::rotate_simd(q, v);
-    EXPECT_TRUE(std::memcmp(&p, &ps, sizeof p) == 0) << "rotate takes the kernel";
+    using qv = std::pair<q4, v3>;
+    expect_public_returns_the_kernel(
+        "rotate(quat, vec3)", [&] { return qv(xt::from_ld<float>(r.unit_quat()), rv(1)); },
+        [](const qv& x) { return xform::rotate(x.first, x.second); },
+        [](const qv& x) { return xform::detail::rotate_simd(x.first, x.second); },
+        [](const qv& x) { return xform::detail::rotate_scalar(x.first, x.second); });
     std::printf("[measured] simd rotate(quat, vec3): %s the scalar path (%d of 20000 random pairs differ, by at most %.3Lf eps of "
                 "the magnitudes); worst %.3Lf eps of |v| (unit q) against long double\n",
                 bitwise ? "bitwise" : "within contraction of", differing, worst_vs_scalar, worst);
@@ -533,9 +631,9 @@ TEST(Simd, QuatToMat3MatchesTheScalarPath) {
         }
     check(q4::from_xyzw(0, 0, 0, 0));
     check(q4::from_xyzw(kSub, -kSub, kSub, kSub));
-    const q4 q = xt::from_ld<float>(r.unit_quat());
-    const m3 p = xform::to_mat3(q), ps = xform::detail::to_mat3_simd(q);
-    EXPECT_TRUE(std::memcmp(&p, &ps, sizeof p) == 0) << "to_mat3 takes the kernel";
+    expect_public_returns_the_kernel(
+        "to_mat3(quat)", [&] { return xt::from_ld<float>(r.unit_quat()); }, [](const q4& x) { return xform::to_mat3(x); },
+        [](const q4& x) { return xform::detail::to_mat3_simd(x); }, scalar);
     std::printf("[measured] simd quat -> mat3 (%s): %s the scalar path (%d of the cases differ, by at most %.3Lf eps of the "
                 "magnitudes); worst %.3Lf eps (unit q) against long double\n",
                 xform::simd_level_name, bitwise ? "bitwise" : "within contraction of", differing, worst_vs_scalar, worst);
@@ -615,8 +713,10 @@ TEST(Simd, AffineInverseMatchesTheScalarPath) {
         if (i % 4 == 0) check(random_m4(r));  // not affine: the same formula on the top three rows
     }
     for_each_edge_matrix(r, check);
-    const m4 m = random_m4(r), p = xform::affine_inverse(m), ps = xform::detail::affine_inverse_simd(m);
-    EXPECT_TRUE(same_bits(p.data(), ps.data(), 16)) << "affine_inverse takes the kernel";
+    expect_public_returns_the_kernel(
+        "affine_inverse", [&] { return random_m4(r); }, [](const m4& x) { return xform::affine_inverse(x); },
+        [](const m4& x) { return xform::detail::affine_inverse_simd(x); },
+        [](const m4& x) { return xform::detail::affine_inverse_scalar(x); });
     std::printf("[measured] simd affine inverse (%s): differs from the scalar path in %d of the cases, by at most %.3Lf eps "
                 "of the magnitudes (4 asserted)\n",
                 xform::simd_level_name, differing, worst);
@@ -658,11 +758,15 @@ TEST(Simd, RigidInverseMatchesTheScalarPath) {
         if (i % 4 == 0) check(random_m4(r));  // not rigid: still the same formula
     }
     for_each_edge_matrix(r, check);
-    const m4 m = random_m4(r), p = xform::rigid_inverse(m), ps = xform::detail::rigid_inverse_simd(m);
-    EXPECT_TRUE(same_bits(p.data(), ps.data(), 16)) << "rigid_inverse takes the kernel";
+    expect_public_returns_the_kernel(
+        "rigid_inverse", [&] { return random_m4(r); }, [](const m4& x) { return xform::rigid_inverse(x); },
+        [](const m4& x) { return xform::detail::rigid_inverse_simd(x); },
+        [](const m4& x) { return xform::detail::rigid_inverse_scalar(x); });
     std::printf("[measured] simd rigid inverse (%s): translation differs from the scalar path in %d of the cases\n",
                 xform::simd_level_name, differing);
-    if (!xt::kMayFuse) {
+    // Bitwise where nothing can fuse, and under Clang, which contracts the kernel's statements as
+    // the scalar operators' (x86 and aarch64); GCC contracts the scalar translation otherwise.
+    if (!xt::kMayFuse || (kDocumentedContraction && kClang)) {
         EXPECT_EQ(differing, 0);
     }
 }
@@ -797,12 +901,15 @@ TEST(Simd, Mat4InverseWithinTheAdjugateBoundOfEachEntry) {
 
 // Against the scalar path: the kernel is the scalar adjugate times the reciprocal of its own
 // determinant (kernel_det, in the kernel's order; the scalar path's det is the Laplace expansion,
-// rounded otherwise). Bitwise where nothing can fuse (sse2, sse4). Where FMA fuses, the kernel's
-// minors and cofactors are fused as GCC and Clang contract the scalar expressions (0 differing
-// entries printed with both at -O2); a path contracted otherwise differs in the cofactors by at
-// most 2 x 2.5 eps of S and in det by 2 x 4 eps of D (each side within the bound of
-// Mat4InverseWithinTheAdjugateBoundOfEachEntry), plus the two roundings of 1 / det and of the
-// product on each side: |x - ref| <= eps (5 S / |det| + |ref| (8 D / |det| + 2)).
+// rounded otherwise). Bitwise where nothing can fuse (sse2, sse4). Where FMA fuses, the x86
+// 256 and 512-bit kernels fuse the minors and cofactors as GCC 12 and Clang 16 contract the
+// scalar expressions at -O2 (0 differing entries, asserted), and so does Clang with the aarch64
+// kernel; GCC contracts the scalar adjugate otherwise on aarch64 (41188 of 63936 entries differ)
+// and the 128-bit x86 form is unfused (GCC 11 at avx2: 46527 differ). A path contracted
+// otherwise differs in the cofactors by at most 2 x 2.5 eps of S and in det by 2 x 4 eps of D
+// (each side within the bound of Mat4InverseWithinTheAdjugateBoundOfEachEntry), plus the two
+// roundings of 1 / det and of the product on each side:
+// |x - ref| <= eps (5 S / |det| + |ref| (8 D / |det| + 2)).
 TEST(Simd, Mat4InverseIsTheScalarAdjugateOverItsDeterminant) {
     SCOPED_TRACE(xt::seed_trace());
     xt::rng r(12);
@@ -830,7 +937,7 @@ TEST(Simd, Mat4InverseIsTheScalarAdjugateOverItsDeterminant) {
                 xform::simd_level_name, differing, 16 * cases, worst);
     EXPECT_GT(cases, 3000);
     EXPECT_LE(worst, 1.0L);
-    if (!xt::kMayFuse) {
+    if (!xt::kMayFuse || (kDocumentedContraction && XFORM_VECTOR_SHUFFLE && (XFORM_SIMD_X86 || kClang))) {
         EXPECT_EQ(differing, 0);
     }
 }
