@@ -13,7 +13,8 @@
 # Environment: XFORM_AARCH64_CXX (gcc or clang, default gcc), XFORM_BUILD_DIR (default
 # build/aarch64, build/aarch64-clang with clang), XFORM_CXX_FLAGS (default -O2), JOBS,
 # XFORM_TARGETS (build only these targets, e.g. "test_simd", with XFORM_CTEST_ARGS="-R ^Simd\."
-# selecting their cases; default all),
+# selecting their cases: without an -R the cases of the targets not built would run as
+# *_NOT_BUILT placeholders and fail, so the script refuses that; default all),
 # XFORM_CTEST_EXCLUDE (label regex, default "sweep|packaging|docs|cuda|format"),
 # XFORM_CTEST_ARGS (more ctest arguments, e.g. "-E Accuracy": long double is IEEE binary128 in
 # software on aarch64, so the accuracy sweeps, which compute their references in it, dominate the
@@ -55,6 +56,10 @@ targets=()
 if [[ -n "${XFORM_TARGETS:-}" ]]; then
     read -r -a names <<<"${XFORM_TARGETS}"
     targets=(--target "${names[@]}")
+    if [[ " ${XFORM_CTEST_ARGS:-} " != *" -R "* ]]; then
+        echo "test-aarch64: XFORM_TARGETS needs an -R in XFORM_CTEST_ARGS selecting those targets' cases" >&2
+        exit 2
+    fi
 fi
 cmake --build "$build_dir" -j "$jobs" "${targets[@]}"
 echo "== xform aarch64: ctest under qemu-aarch64 -LE '$exclude'"
@@ -63,4 +68,5 @@ ctest_args=()
 if [[ -n "${XFORM_CTEST_ARGS:-}" ]]; then
     read -r -a ctest_args <<<"${XFORM_CTEST_ARGS}"
 fi
-GTEST_DEATH_TEST_STYLE=fast ctest --output-on-failure -j "$jobs" -LE "$exclude" "${ctest_args[@]}"
+# --no-tests=error: a selection that matches nothing fails instead of passing vacuously.
+GTEST_DEATH_TEST_STYLE=fast ctest --output-on-failure --no-tests=error -j "$jobs" -LE "$exclude" "${ctest_args[@]}"

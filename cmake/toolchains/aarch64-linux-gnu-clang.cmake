@@ -1,6 +1,7 @@
 # Cross-compiling xform's suite for 64-bit Arm with Clang 16 (clang++-16 --target), against the
 # headers and libraries of Debian's aarch64 GCC cross toolchain (g++-aarch64-linux-gnu); the tests
-# run under qemu-user as with aarch64-linux-gnu.cmake. scripts/test-aarch64.sh --clang uses it.
+# run under qemu-user as with aarch64-linux-gnu.cmake. XFORM_AARCH64_CXX=clang
+# scripts/test-aarch64.sh uses it.
 set(CMAKE_SYSTEM_NAME Linux)
 set(CMAKE_SYSTEM_PROCESSOR aarch64)
 set(CMAKE_CXX_COMPILER clang++-16)
