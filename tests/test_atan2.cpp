@@ -1,7 +1,8 @@
 // detail::atan2_by_atan (include/xform/detail/atan2.hpp): the arc tangent of two arguments that
-// the scalar rotation functions call instead of std::atan2 (for float: one double std::atan of a
-// ratio in [0, 1], the octant reduced without branches, rounded once to float). What is proved:
-//  - accuracy: float within 1 ulp (measured and printed, beside glibc's atan2f on the same
+// the scalar rotation functions call instead of std::atan2 (for float: the octant reduced without
+// branches, a polynomial arc tangent of the ratio evaluated in double, rounded once to float).
+// What is proved:
+//  - accuracy: float within 0.501 ulp (measured and printed, beside glibc's atan2f on the same
 //    inputs) of atan2l of the same inputs, in every quadrant and octant: a strided sweep of every
 //    float ratio in [0, 1] placed in all eight octants, seeded random pairs over 2^-60 .. 2^60 in
 //    magnitude with random signs, and the octant borders (|y| == |x| and its neighbours);
@@ -46,9 +47,11 @@ constexpr std::uint32_t kStride = 1009;
 constexpr int kRandom = 400000;
 #endif
 
-// The bound asserted, in ulp of the float result: its one rounding (1/2) and the double
-// evaluation's errors (the quotient, atan, the sum with pi/2 or pi: each about 2^-53, 2^-29 ulp).
-constexpr ld kUlp = 1;
+// The bound asserted, in ulp of the float result: its one rounding (1/2), the polynomial's
+// relative error (3.6e-12, 6e-5 ulp) and the double evaluation's roundings (the quotient, the
+// polynomial, the sums with pi/4, pi/2 or pi: each about 2^-53, 2^-29 ulp), with room for the
+// long double reference's own rounding: 0.501. A polynomial coefficient off by 1e-9 fails it.
+constexpr ld kUlp = 0.501L;
 
 struct worst_case {
     ld err = 0, std_err = 0;  // this function's worst, and std::atan2's on the same inputs
@@ -108,7 +111,7 @@ worst_case sweep() {
     return w;
 }
 
-TEST(Atan2ByAtan, FloatWithin1Ulp) {
+TEST(Atan2ByAtan, FloatIsRoundedOnce) {
     const worst_case w = sweep();
     EXPECT_LE(w.err, kUlp) << "at (" << w.y << ", " << w.x << ")";
     std::printf("[measured] atan2_by_atan<float>: %.3Lf ulp worst (at y = %a, x = %a); std::atan2 %.3Lf\n", w.err,

@@ -2,20 +2,28 @@
 //
 // atan2_by_atan(y, x): what the scalar functions call (rotation_vector, angle, slerp,
 // euler_from_*, log, ...) in place of std::atan2. glibc's atan2f is not the most accurate way to
-// get a float arc tangent: 1.36 ulp measured, where one double atan of the ratio, rounded once,
-// gives 0.50, and takes a little less time (a loop of 1024 calls, GCC 12 -O2 -march=native, this
-// project's CPU: 11.0 against 12.1 ns a call in one run). For float, the octant is reduced
-// here, without branches, and one double std::atan of a ratio in [0, 1] does the rest:
+// get a float arc tangent: 1.36 ulp measured. For float the octant is reduced here, without
+// branches, and the arc tangent of the ratio is evaluated in double and rounded once:
 //   |atan2(y, x)| = base + s atan(num / den),  num = min(|y|, |x|), den = max(|y|, |x|),
 // with (base, s) = (0, +1) for |y| <= |x|, x >= 0; (pi/2, -1) for |y| > |x|, x >= 0;
-// (pi/2, +1) for |y| > |x|, x < 0; (pi, -1) for |y| <= |x|, x < 0 (x < 0: sign bit, so -0 too),
-// and the sign of y. In double the quotient, the arc tangent and the sum each err by about 2^-53,
-// so the float result is rounded once: 0.50 ulp measured against atan2l (tests/test_atan2.cpp,
-// all octants, strided sweeps of every ratio and random pairs; 1 asserted). The special values
+// (pi/2, +1) for |y| > |x|, x < 0; (pi, -1) for |y| <= |x|, x < 0 (x = -0 with y != 0 gives
+// pi/2 either way), and the sign of y: each selection by a bit mask (select_bits), not a branch,
+// and all of them beside the quotient rather than after the polynomial. atan(t), t = num / den
+// in [0, 1], is reduced to |u| <= 0.4185 by atan t = pi/4 + atan((t - 1) / (t + 1)) from
+// t >= 0.41 on (formed from num and den, whose sum and difference are exact in double, with one
+// division), then u + u^3 P(u^2) with P of degree 6: a Chebyshev fit (mpmath chebyfit,
+// coefficients rounded to double) whose relative error is 3.6e-12, 6e-5 of float's ulp. Every
+// other step errs by about 2^-53, so the float result is rounded once: 0.50 ulp measured
+// against atan2l (tests/test_atan2.cpp, all octants, strided sweeps of every ratio and random
+// pairs; 0.501 asserted). This replaced one double std::atan of the ratio (the same 0.50 ulp):
+// glibc's atan is a call with branches and table lookups, the polynomial about 15 inlined
+// operations (docs/performance.md, "The scalar arc tangent without libm"). The special values
 // are std::atan2's (C Annex F), tested bitwise: +-0 and -0 / +0 in x give +-0 or +-pi,
-// infinities +-pi/4, +-3pi/4, +-pi/2, NaN in either gives NaN. double and long double (where
-// glibc's atan2 is within 0.52 ulp and no wider type is at hand), and CUDA device code (whose
-// atan2 is fast), call std::atan2.
+// infinities +-pi/4, +-3pi/4, +-pi/2, NaN in either gives NaN. Both zero, an infinite argument
+// and a NaN x call std::atan2 out of line (atan2_special); a zero y or x with a finite nonzero
+// other takes the polynomial path, which gives the exact values there. double and long double
+// (where glibc's atan2 is within 0.52 ulp and no wider type is at hand), and CUDA device code
+// (whose atan2 is fast), call std::atan2.
 //
 // atan2_q1_kernel(y, x), float, first quadrant: a branch-free polynomial arc tangent for the
 // batch logarithm (batch.hpp), written so that GCC (-O2 with XFORM_VECTORIZE, config.hpp) and
@@ -49,6 +57,9 @@
 #define XFORM_DETAIL_ATAN2_HPP
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
 #include <type_traits>
 
 #include "../config.hpp"
@@ -57,24 +68,60 @@ XFORM_NAMESPACE_BEGIN
 
 namespace detail {
 
-/// std::atan2(y, x) with the same special values, for the scalar functions. float: one std::atan
-/// of a ratio in [0, 1] in double, the octant reduced without branches and the result rounded once
-/// to float (see the top of this file): 0.50 ulp measured, 1 asserted, where glibc's atan2f is
-/// 1.36 ulp (and 10% slower). double, long double, and CUDA device code: std::atan2 itself.
+/// c ? x : y without a branch: the bits of x and y selected by a mask. GCC turns a selection
+/// between two doubles into a branch where it can, and atan2's octant conditions are as
+/// unpredictable as the signs and magnitudes of its arguments.
+XFORM_HD XFORM_INLINE double select_bits(bool c, double x, double y) noexcept {
+    std::uint64_t bx = 0, by = 0;
+    std::memcpy(&bx, &x, sizeof bx);
+    std::memcpy(&by, &y, sizeof by);
+    const std::uint64_t m = 0 - static_cast<std::uint64_t>(c);
+    const std::uint64_t r = (bx & m) | (by & ~m);
+    double out = 0;
+    std::memcpy(&out, &r, sizeof out);
+    return out;
+}
+
+/// atan2_by_atan's rare inputs, out of line: both zero, an infinite or a NaN larger magnitude.
+/// std::atan2 gives the values of C Annex F there, each exact or pi/4 multiples rounded once.
+XFORM_HD XFORM_COLD inline float atan2_special(float y, float x) noexcept { return std::atan2(y, x); }
+
+/// std::atan2(y, x) with the same special values, for the scalar functions. float: the octant
+/// reduced without branches, then a polynomial arc tangent in double, the result rounded once to
+/// float (see the top of this file): 0.50 ulp measured, 0.501 asserted, where glibc's atan2f is 1.36
+/// ulp. double, long double, and CUDA device code: std::atan2 itself.
 template <class T>
 XFORM_HD inline T atan2_by_atan(T y, T x) noexcept {
 #if !defined(__CUDA_ARCH__)
     if constexpr (std::is_same_v<T, float>) {
-        constexpr double pi_2 = 0x1.921fb54442d18p+0, pi = 0x1.921fb54442d18p+1;  // to 2^-53: far below float's ulp
+        // pi/4, pi/2, pi to 2^-53: far below float's ulp
+        constexpr double pi_4 = 0x1.921fb54442d18p-1, pi_2 = 0x1.921fb54442d18p+0, pi = 0x1.921fb54442d18p+1;
+        // (atan u - u) / u^3 = c0 + c1 z + ... + c6 z^6, fitted on z = u^2 in [0, 0.176]
+        constexpr double c0 = -0x1.55555554f3115p-2, c1 = 0x1.999997ed726eap-3, c2 = -0x1.2491afdac8a36p-3;
+        constexpr double c3 = 0x1.c6f2f2ffdb1edp-4, c4 = -0x1.71a7d6d0330b0p-4, c5 = 0x1.234d331bd4937p-4;
+        constexpr double c6 = -0x1.4735f574e0712p-5;
         const double yd = static_cast<double>(y), xd = static_cast<double>(x);
         const double ax = std::fabs(xd), ay = std::fabs(yd);
-        const bool swap = ay > ax;  // NaN: false, and the NaN reaches the quotient
-        const double num = swap ? ax : ay, den = swap ? ay : ax;
-        // equal magnitudes: both zero gives 0 (not 0 / 0), both infinite pi/4 (not inf / inf)
-        const double r = std::atan(num == den ? (num > 0.0 ? 1.0 : 0.0) : num / den);
-        const bool neg_x = std::signbit(xd);
-        const double base = swap ? pi_2 : (neg_x ? pi : 0.0);
-        return static_cast<float>(std::copysign(base + (swap != neg_x ? -r : r), yd));
+        const bool swap = ay > ax;  // NaN: false
+        const double num = select_bits(swap, ax, ay), den = select_bits(swap, ay, ax);
+        // den zero (both zero), infinite or NaN (x NaN); a NaN y is num and reaches the quotient
+        if (!(den > 0.0 && den <= std::numeric_limits<double>::max())) return atan2_special(y, x);
+        // atan(num / den) = (big ? pi/4 : 0) + atan(u). Ratios from 0.41 on: u = (num - den) /
+        // (num + den), both exact in double (floats within a factor 2.5 of each other), so u is
+        // the one rounding of the quotient and |u| <= 0.4185.
+        const bool big = num >= 0.41 * den;
+        const double u = (num - select_bits(big, den, 0.0)) / (den + select_bits(big, num, 0.0));
+        // |atan2| = base + s atan(num / den) = k + s atan(u), k and s chosen beside the quotient
+        // (off its path): x >= 0 gives r or pi/2 - r where |y| > |x|, x < 0 pi minus that (a zero
+        // x, of either sign, gives pi/2 with either choice: r is 0 there).
+        const bool neg_x = xd < 0.0;
+        const double sgn = select_bits(swap != neg_x, -1.0, 1.0);
+        const double base = select_bits(swap, pi_2, select_bits(neg_x, pi, 0.0));
+        const double k = base + sgn * select_bits(big, pi_4, 0.0);
+        // atan(u) = u + u z P(z), P by Estrin's scheme (a shorter dependency chain than Horner's)
+        const double z = u * u, z2 = z * z, z4 = z2 * z2;
+        const double p = (c0 + c1 * z) + z2 * (c2 + c3 * z) + z4 * ((c4 + c5 * z) + z2 * c6);
+        return static_cast<float>(std::copysign(k + sgn * (u + u * z * p), yd));
     } else {
         return std::atan2(y, x);
     }
