@@ -34,23 +34,27 @@ using m4 = xform::mat4f;
 using v4 = xform::vec4f;
 using ld = long double;
 
-constexpr float kNan = std::numeric_limits<float>::quiet_NaN();
-constexpr float kInf = std::numeric_limits<float>::infinity();
-constexpr float kSub = std::numeric_limits<float>::denorm_min() * 1000;  // a subnormal
+[[maybe_unused]] constexpr float kNan = std::numeric_limits<float>::quiet_NaN();
+[[maybe_unused]] constexpr float kInf = std::numeric_limits<float>::infinity();
+[[maybe_unused]] constexpr float kSub = std::numeric_limits<float>::denorm_min() * 1000;  // a subnormal
 
 // Where a kernel is documented bitwise its scalar path under FMA, that is a fact about how GCC 12
 // and Clang 16 contract the scalar code when optimizing; kDocumentedContraction says the build is
 // one of those, so the tests assert the documented counts of differing results (0) there and only
 // print them elsewhere (another compiler version, -O0). kClang tells the two apart.
 #if defined(__clang__)
-constexpr bool kClang = true;
+[[maybe_unused]] constexpr bool kClang = true;
 #else
-constexpr bool kClang = false;
+[[maybe_unused]] constexpr bool kClang = false;
 #endif
+// The quaternion kernels (product, rotation, to_mat3) are bitwise their scalar paths under Clang,
+// which contracts the kernels' expressions as it contracts the scalar ones, and wherever nothing
+// can fuse; under GCC's contraction they agree within the bounds each test states.
+[[maybe_unused]] constexpr bool kQuatKernelsBitwise = kClang || !xt::kMayFuse;
 #if defined(__OPTIMIZE__) && ((defined(__clang__) && __clang_major__ == 16) || (!defined(__clang__) && defined(__GNUC__) && __GNUC__ == 12))
-constexpr bool kDocumentedContraction = true;
+[[maybe_unused]] constexpr bool kDocumentedContraction = true;
 #else
-constexpr bool kDocumentedContraction = false;
+[[maybe_unused]] constexpr bool kDocumentedContraction = false;
 #endif
 
 // The level the macros of config.hpp should select, spelled out independently.
@@ -391,11 +395,7 @@ TEST(Simd, QuatProductMatchesTheScalarProduct) {
     SCOPED_TRACE(xt::seed_trace());
     xt::rng r(9);
     using q4 = xform::quat<float>;
-#if defined(__clang__)
-    constexpr bool bitwise = true;
-#else
-    constexpr bool bitwise = !xt::kMayFuse;
-#endif
+    constexpr bool bitwise = kQuatKernelsBitwise;
     int differing = 0;
     ld worst_vs_scalar = 0;
     const auto random_q = [&](ld lo, ld hi) {
@@ -479,11 +479,7 @@ TEST(Simd, QuatRotateMatchesTheScalarRotate) {
     xt::rng r(10);
     using q4 = xform::quat<float>;
     using v3 = xform::vec3<float>;
-#if defined(__clang__)
-    constexpr bool bitwise = true;
-#else
-    constexpr bool bitwise = !xt::kMayFuse;
-#endif
+    constexpr bool bitwise = kQuatKernelsBitwise;
     const auto rv = [&](ld k) {
         return v3(static_cast<float>(r.uniform(-k, k)), static_cast<float>(r.uniform(-k, k)), static_cast<float>(r.uniform(-k, k)));
     };
@@ -562,16 +558,8 @@ TEST(Simd, QuatToMat3MatchesTheScalarPath) {
     xt::rng r(13);
     using q4 = xform::quat<float>;
     using m3 = xform::mat3<float>;
-#if defined(__clang__)
-    constexpr bool bitwise = true;
-#else
-    constexpr bool bitwise = !xt::kMayFuse;
-#endif
-    const auto scalar = [](const q4& q) {
-        const float n = xform::dot(q, q);
-        if (xform::detail::sq_norm_safe(n)) return xform::detail::mat3_from_quat_scaled(q, n);
-        return xform::detail::mat3_from_quat_rescaled(q);
-    };
+    constexpr bool bitwise = kQuatKernelsBitwise;
+    const auto scalar = [](const q4& q) { return xform::detail::to_mat3_scalar(q); };
     // The magnitudes each entry is formed from, for the q the conversion actually uses.
     const auto scale_of = [](const q4& q0) {
         const float n0 = xform::dot(q0, q0);

@@ -57,11 +57,18 @@
 #else
 #define XFORM_VECTOR_SHUFFLE 0
 #endif
+// XFORM_VECTOR_KERNELS: kernels in vector extensions may be compiled: a SIMD level (never with
+// XFORM_NO_SIMD or in CUDA) and XFORM_VECTOR_SHUFFLE. Every such kernel's selection requires it.
+#if XFORM_SIMD_LEVEL >= 1 && XFORM_VECTOR_SHUFFLE
+#define XFORM_VECTOR_KERNELS 1
+#else
+#define XFORM_VECTOR_KERNELS 0
+#endif
 // XFORM_SIMD_NEON: the level is neon on 64-bit Arm with GCC 12+ or Clang, so the aarch64 kernels
 // of detail/simd_neon.hpp (the compilers' vector extensions, no <arm_neon.h>) are compiled.
 // XFORM_SIMD_KERNELS: either; the kernels both sets provide (mat4 * vec4, mat4 * mat4, the rigid
 // inverse, the general 4x4 inverse) are called. The affine inverse has an x86 kernel only.
-#if XFORM_SIMD_LEVEL >= 1 && defined(__ARM_NEON) && defined(__aarch64__) && XFORM_VECTOR_SHUFFLE
+#if XFORM_VECTOR_KERNELS && defined(__ARM_NEON) && defined(__aarch64__)
 #define XFORM_SIMD_NEON 1
 #else
 #define XFORM_SIMD_NEON 0

@@ -208,15 +208,15 @@ template <class T>
 
 // Whether `rotate(quat<float>, vec3<float>)` runs the 128-bit kernel below (x86 SIMD levels, GCC
 // 12+ and Clang). Defined to 1 before xform is included, it compiles the kernel on other targets
-// too (scripts/mca_aarch64_loops.cpp models it so on aarch64); that is honoured only at a SIMD
-// level (never with XFORM_NO_SIMD or in CUDA) and with XFORM_VECTOR_SHUFFLE, else it is 0.
+// too (scripts/mca_aarch64_loops.cpp models it so on aarch64); that is honoured only where
+// XFORM_VECTOR_KERNELS (config.hpp) is 1, else it is 0.
 #if !defined(XFORM_SIMD_QUAT_ROTATE)
-#if XFORM_SIMD_X86 && XFORM_VECTOR_SHUFFLE
+#if XFORM_SIMD_X86 && XFORM_VECTOR_KERNELS
 #define XFORM_SIMD_QUAT_ROTATE 1
 #else
 #define XFORM_SIMD_QUAT_ROTATE 0
 #endif
-#elif XFORM_SIMD_QUAT_ROTATE && (XFORM_SIMD_LEVEL == 0 || !XFORM_VECTOR_SHUFFLE)
+#elif XFORM_SIMD_QUAT_ROTATE && !XFORM_VECTOR_KERNELS
 #undef XFORM_SIMD_QUAT_ROTATE
 #define XFORM_SIMD_QUAT_ROTATE 0
 #endif

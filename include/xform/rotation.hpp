@@ -71,19 +71,26 @@ template <class T>
 XFORM_HD XFORM_COLD quat<T> normalize_cold(const quat<T>& q) noexcept {
     return normalize(q);
 }
+/// to_mat3(q), scalar: the reference (always compiled; the kernel below computes the same).
+template <class T>
+[[nodiscard]] XFORM_HD inline mat3<T> to_mat3_scalar(const quat<T>& q) noexcept {
+    const T n = dot(q, q);
+    if (sq_norm_safe(n)) return mat3_from_quat_scaled(q, n);
+    return mat3_from_quat_rescaled(q);
+}
 } // namespace detail
 
 // Whether `to_mat3(quat<float>)` runs the 128-bit kernel below (every x86 level, GCC 12+ and
 // Clang). Defined to 1 before xform is included, it compiles the kernel on other targets too
-// (scripts/mca_aarch64_loops.cpp models it so on aarch64); that is honoured only at a SIMD level
-// (never with XFORM_NO_SIMD or in CUDA) and with XFORM_VECTOR_SHUFFLE, else it is 0.
+// (scripts/mca_aarch64_loops.cpp models it so on aarch64); that is honoured only where
+// XFORM_VECTOR_KERNELS (config.hpp) is 1, else it is 0.
 #if !defined(XFORM_SIMD_QUAT_TO_MAT3)
-#if XFORM_SIMD_X86 && XFORM_VECTOR_SHUFFLE
+#if XFORM_SIMD_X86 && XFORM_VECTOR_KERNELS
 #define XFORM_SIMD_QUAT_TO_MAT3 1
 #else
 #define XFORM_SIMD_QUAT_TO_MAT3 0
 #endif
-#elif XFORM_SIMD_QUAT_TO_MAT3 && (XFORM_SIMD_LEVEL == 0 || !XFORM_VECTOR_SHUFFLE)
+#elif XFORM_SIMD_QUAT_TO_MAT3 && !XFORM_VECTOR_KERNELS
 #undef XFORM_SIMD_QUAT_TO_MAT3
 #define XFORM_SIMD_QUAT_TO_MAT3 0
 #endif
@@ -157,9 +164,7 @@ template <class T>
 #if XFORM_SIMD_QUAT_TO_MAT3
     if constexpr (std::is_same_v<T, float>) return detail::to_mat3_simd(q);
 #endif
-    const T n = dot(q, q);
-    if (detail::sq_norm_safe(n)) return detail::mat3_from_quat_scaled(q, n);
-    return detail::mat3_from_quat_rescaled(q);
+    return detail::to_mat3_scalar(q);
 }
 
 /// The 4x4 homogeneous rotation of q: `to_mat3(q)` embedded, no translation.
