@@ -140,7 +140,7 @@ XFORM_HD XFORM_INLINE mat3<T> axis_rotation(int axis, T angle) noexcept {
 }
 template <class T>
 XFORM_HD XFORM_INLINE quat<T> axis_quat(int axis, T angle) noexcept {
-    const T h = angle * T(0.5), s = std::sin(h), c = std::cos(h);
+    const auto [s, c] = sin_cos(angle * T(0.5));
     return quat<T>(vec3<T>(axis == 0 ? s : T(0), axis == 1 ? s : T(0), axis == 2 ? s : T(0)), c);
 }
 
@@ -234,7 +234,7 @@ template <class T>
         // the first angle starts the dependent chain (atan2 -> sincos -> atan2): issue it first
         const T a = lock ? T(0) : detail::atan2_by_atan(-m(1, 2), m(2, 2));
         const T b = detail::atan2_by_atan(m(0, 2), cb);
-        const T sa = std::sin(a), ca = std::cos(a);
+        const auto [sa, ca] = detail::sin_cos(a);
         const T n10 = ca * m(1, 0) + sa * m(2, 0);
         const T n11 = ca * m(1, 1) + sa * m(2, 1);
         const T c = detail::atan2_by_atan(n10, n11);
@@ -246,7 +246,7 @@ template <class T>
     const bool lock = sb <= tol;
     const T a = lock ? T(0) : detail::atan2_by_atan(m(1, 0), -m(2, 0));
     const T b = detail::atan2_by_atan(sb, m(0, 0));
-    const T sa = std::sin(a), ca = std::cos(a);
+    const auto [sa, ca] = detail::sin_cos(a);
     const T n12 = ca * m(1, 2) + sa * m(2, 2);
     const T n11 = ca * m(1, 1) + sa * m(2, 1);
     const T c = detail::atan2_by_atan(-n12, n11);

@@ -25,6 +25,7 @@
 #include <limits>
 
 #include "detail/atan2.hpp"
+#include "detail/sin_cos.hpp"
 #include "angle.hpp"
 #include "quat.hpp"
 
@@ -38,7 +39,7 @@ template <class T>
 [[nodiscard]] XFORM_HD inline quat<T> exp(const quat<T>& q) noexcept {
     const vec3<T> v = q.vec();
     const T a = length(v);
-    const T sn = std::sin(a), cs = std::cos(a);     // both, so that they fuse into one sincos
+    const auto [sn, cs] = detail::sin_cos(a);
     const T s = a > T(0) ? sn / a : T(1);           // sin(a)/a, 1 at a == 0 (a NaN v stays NaN)
     const T e = std::exp(q.w);
     return quat<T>(v * (e * s), e * cs);
@@ -78,13 +79,16 @@ template <class T>
     if (!(a > T(0))) return quat<T>(v * T(0) * t, m);  // real q: (0, |q|^t); NaN propagates
     const T alpha = detail::atan2_by_atan(a, c.w);
     const T phi = t * alpha;
+    // std's sine and cosine, not detail::sin_cos: with it GCC no longer inlined the arc tangent
+    // above into pow, which measured 1.24x slower (docs/performance.md)
+    const T sp = std::sin(phi), cp = std::cos(phi);
     if (alpha < detail::limits<T>::min()) {
         // a subnormal half angle keeps few bits: sin(t alpha) / a = t sinc(t alpha) alpha / a with
         // alpha / a = 1 / w (alpha is that tiny only for a << w)
-        const T sinc = phi == T(0) ? T(1) : std::sin(phi) / phi;
-        return quat<T>(v * (m * sinc * t / c.w), m * std::cos(phi));
+        const T sinc = phi == T(0) ? T(1) : sp / phi;
+        return quat<T>(v * (m * sinc * t / c.w), m * cp);
     }
-    return quat<T>(v * (m * std::sin(phi) / a), m * std::cos(phi));
+    return quat<T>(v * (m * sp / a), m * cp);
 }
 
 /// The square root along the shortest path, pow(q, 1/2) without trigonometry:

@@ -27,6 +27,7 @@
 #include <type_traits>
 
 #include "angle.hpp"
+#include "detail/sin_cos.hpp"
 #include "quat.hpp"
 #include "vec.hpp"
 
@@ -49,11 +50,7 @@ constexpr int low_mask_bits(std::uint64_t m) noexcept {
 // the quadrant k mod 4 swaps and negates them; exact at multiples of a quarter turn. Any finite
 // u; NaN or infinite u gives NaN.
 template <class T>
-struct sin_cos {
-    T s, c;
-};
-template <class T>
-XFORM_HD inline sin_cos<T> sin_cos_turns(T u) noexcept {
+XFORM_HD inline sin_cos_pair<T> sin_cos_turns(T u) noexcept {
     if (!(std::fabs(u) <= detail::limits<T>::max())) {
         const T nan = detail::limits<T>::quiet_NaN();
         return {nan, nan};
@@ -63,7 +60,7 @@ XFORM_HD inline sin_cos<T> sin_cos_turns(T u) noexcept {
     const T k = std::round(T(4) * f);  // exact, in [-4, 4]
     const T r = f - k * T(0.25);       // exact: a multiple of ulp(f), |r| <= min(1/8, |f|)
     const T x = two_pi_v<T> * r;
-    const T s = std::sin(x), c = std::cos(x);
+    const auto [s, c] = detail::sin_cos(x);
     switch ((static_cast<int>(k) + 4) % 4) {
     case 0: return {s, c};
     case 1: return {c, -s};
@@ -116,7 +113,7 @@ template <class T>
 [[nodiscard]] XFORM_HD inline quat<T> random_rotation(T u1, type_identity_t<T> u2, type_identity_t<T> u3) noexcept {
     static_assert(is_scalar_v<T>, "xform: T must be float or double");
     const T a = std::sqrt(T(1) - u1), b = std::sqrt(u1);
-    const detail::sin_cos<T> p = detail::sin_cos_turns(u2), r = detail::sin_cos_turns(u3);
+    const detail::sin_cos_pair<T> p = detail::sin_cos_turns(u2), r = detail::sin_cos_turns(u3);
     return quat<T>::from_xyzw(a * p.s, a * p.c, b * r.s, b * r.c);
 }
 
@@ -141,7 +138,7 @@ template <class T>
     static_assert(is_scalar_v<T>, "xform: T must be float or double");
     const T z = T(1) - T(2) * u1;
     const T r = T(2) * std::sqrt(u1 * (T(1) - u1));
-    const detail::sin_cos<T> p = detail::sin_cos_turns(u2);
+    const detail::sin_cos_pair<T> p = detail::sin_cos_turns(u2);
     return {r * p.c, r * p.s, z};
 }
 

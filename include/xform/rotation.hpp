@@ -14,6 +14,7 @@
 #include <limits>
 
 #include "detail/atan2.hpp"
+#include "detail/sin_cos.hpp"
 #include "mat.hpp"
 #include "quat.hpp"
 
@@ -247,8 +248,8 @@ template <class T>
 /// |axis|); a zero axis gives (0, 0, 0, cos(angle/2)). Any angle, beyond 2 pi included.
 template <class T>
 [[nodiscard]] XFORM_HD inline quat<T> quat_from_axis_angle(const vec3<T>& unit_axis, type_identity_t<T> angle) noexcept {
-    const T h = angle * T(0.5);
-    return quat<T>(unit_axis * std::sin(h), std::cos(h));
+    const detail::sin_cos_pair<T> sc = detail::sin_cos(angle * T(0.5));
+    return quat<T>(unit_axis * sc.s, sc.c);
 }
 
 /// The rotation matrix by `angle` about `unit_axis` (slide 30):
@@ -259,8 +260,8 @@ template <class T>
 /// (2 atan2(|a| sin(angle/2), cos(angle/2))): normalize it first. A zero axis gives the identity.
 template <class T>
 [[nodiscard]] XFORM_HD inline mat3<T> mat3_from_axis_angle(const vec3<T>& unit_axis, type_identity_t<T> angle) noexcept {
-    const T h = angle * T(0.5);
-    return to_mat3(quat<T>(unit_axis * std::sin(h), std::cos(h)));
+    const detail::sin_cos_pair<T> sc = detail::sin_cos(angle * T(0.5));
+    return to_mat3(quat<T>(unit_axis * sc.s, sc.c));
 }
 
 /// Axis and angle of q: angle(q) in [0, pi] and axis(q) (the sign of w folded in). A rotation by
@@ -284,7 +285,8 @@ template <class T>
                                                         const vec3<T>& v) noexcept {
     const T h = std::sin(angle * T(0.5));
     const T one_minus_cos = T(2) * h * h;
-    return v * std::cos(angle) + cross(unit_axis, v) * std::sin(angle) + unit_axis * (dot(unit_axis, v) * one_minus_cos);
+    const detail::sin_cos_pair<T> sc = detail::sin_cos(angle);
+    return v * sc.c + cross(unit_axis, v) * sc.s + unit_axis * (dot(unit_axis, v) * one_minus_cos);
 }
 
 // ---- exponential map ------------------------------------------------------------------------------
@@ -301,7 +303,8 @@ template <class T>
 XFORM_HD inline half_angle<T> exp_coefficients(T theta) noexcept {
     const T h = theta * T(0.5);
     if (h == T(0)) return {T(0.5), T(1)};
-    return {std::sin(h) / theta, std::cos(h)};
+    const sin_cos_pair<T> sc = sin_cos(h);
+    return {sc.s / theta, sc.c};
 }
 // Above this angle sin(theta/2) / theta can be subnormal (sin(theta/2) of a huge argument is as
 // small as about 2^-61 in double, 2^-30 in float), losing bits: there the exponential is formed
@@ -318,7 +321,8 @@ XFORM_HD constexpr T huge_rotation_angle() noexcept {
 template <class T>
 XFORM_HD XFORM_COLD quat<T> quat_from_huge_rotation_vector(const vec3<T>& r, T theta) noexcept {
     const T h = theta * T(0.5);
-    return quat<T>((r / theta) * std::sin(h), std::cos(h));  // theta == inf: NaN
+    const sin_cos_pair<T> sc = sin_cos(h);  // theta == inf: NaN
+    return quat<T>((r / theta) * sc.s, sc.c);
 }
 } // namespace detail
 

@@ -179,7 +179,7 @@ XFORM_HD inline mat3<T> se3_q(const vec3<T>& rho, const axis_angle_sc<T>& e) noe
         q3 = s * horner<series_terms<T>(7, 12)>(series_se3_d{}, s);
         q4 = t * s * horner<series_terms<T>(7, 13)>(series_se3_e{}, s);
     } else {
-        const T st = std::sin(t), ct = std::cos(t);
+        const auto [st, ct] = detail::sin_cos(t);
         q3 = T(0.5) - T(2) * e.sh * e.sh / t / t;
         q4 = T(0.5) * ((T(2) + ct) / t - T(3) * st / t / t);
     }

@@ -121,7 +121,8 @@ XFORM_HD inline axis_angle_sc<T> split_rotation_vector(const vec3<T>& phi) noexc
     const T theta = length(phi);
     if (!(theta > T(0))) return {vec3<T>(), theta, theta * T(0), theta * T(0) + T(1)};  // 0, or NaN
     const T h = theta * T(0.5);
-    return {phi / theta, theta, std::sin(h), std::cos(h)};
+    const sin_cos_pair<T> sc = sin_cos(h);
+    return {phi / theta, theta, sc.s, sc.c};
 }
 
 // exp(phi) from its split, bitwise as `quat_from_rotation_vector` (detail::exp_coefficients).

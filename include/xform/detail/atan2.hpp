@@ -63,24 +63,11 @@
 #include <type_traits>
 
 #include "../config.hpp"
+#include "bits.hpp"
 
 XFORM_NAMESPACE_BEGIN
 
 namespace detail {
-
-/// c ? x : y without a branch: the bits of x and y selected by a mask. GCC turns a selection
-/// between two doubles into a branch where it can, and atan2's octant conditions are as
-/// unpredictable as the signs and magnitudes of its arguments.
-XFORM_HD XFORM_INLINE double select_bits(bool c, double x, double y) noexcept {
-    std::uint64_t bx = 0, by = 0;
-    std::memcpy(&bx, &x, sizeof bx);
-    std::memcpy(&by, &y, sizeof by);
-    const std::uint64_t m = 0 - static_cast<std::uint64_t>(c);
-    const std::uint64_t r = (bx & m) | (by & ~m);
-    double out = 0;
-    std::memcpy(&out, &r, sizeof out);
-    return out;
-}
 
 /// atan2_by_atan's rare inputs, out of line: both zero, an infinite or a NaN larger magnitude.
 /// std::atan2 gives the values of C Annex F there, each exact or pi/4 multiples rounded once.

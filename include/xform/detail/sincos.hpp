@@ -40,6 +40,7 @@
 #include <cstring>
 
 #include "../config.hpp"
+#include "bits.hpp"
 
 XFORM_NAMESPACE_BEGIN
 
@@ -47,17 +48,6 @@ namespace detail {
 
 /// The largest |x| of sincos_kernel's fast path (sincos_n recomputes lanes beyond it with std).
 inline constexpr float sincos_fast_limit = 8192.0f;
-
-XFORM_INLINE std::uint32_t float_bits(float x) noexcept {
-    std::uint32_t u;
-    std::memcpy(&u, &x, sizeof u);
-    return u;
-}
-XFORM_INLINE float bits_float(std::uint32_t u) noexcept {
-    float x;
-    std::memcpy(&x, &u, sizeof x);
-    return x;
-}
 
 /// sin x and cos x for |x| <= sincos_fast_limit (NaN in gives NaN); no branches. Beyond the
 /// limit the result is meaningless: sincos_n handles those lanes.

@@ -1,0 +1,119 @@
+// xform: the sine and cosine of one angle (detail::sin_cos), which the scalar functions that need
+// both call instead of std::sin and std::cos: the axis rotations and Euler angles to matrices and
+// quaternions, axis-angle, the exponential maps (rotation vector, quaternion exp, SE(3)), the
+// Euler extraction's middle step and uniform random rotations. Where only a sine is needed (slerp's
+// weights, (t - sin t) / t) std::sin stays: glibc's sinf of one small argument is shorter.
+// So does quaternion pow: with sin_cos in it, GCC stopped inlining pow's arc tangent (1.24x
+// slower).
+//
+// For float, glibc's sinf and cosf (which GCC merges into one sincosf call) are within 0.56 ulp.
+// Here the argument is reduced and both polynomials evaluated in double, inline and without
+// branches, and each result rounded once to float (0.500002 ulp measured; 0.5001 asserted):
+//  1. n = nearest integer to |x| 2/pi, by adding 1.5 * 2^52 (the low bits of the sum are n mod 4);
+//  2. r = (|x| - n c1) - n c2, Cody-Waite with pi/2 = c1 + c2 + 3.5e-27: c1 has 32 significant
+//     bits, so n c1 and the first difference are exact for n < 2^21 (fused or not), and r errs
+//     by n 3.5e-27 plus one rounding of n c2 and of the difference. No float of the fast path
+//     comes closer to a multiple of pi/2 than 4.2e-9 (2^-27.8, at 0x1.f9cbe2p+7: every multiple
+//     n < 2^21 searched in __float128), so r keeps a relative accuracy of 1e-12 there (2e-5 of
+//     float's ulp);
+//  3. sin r = r + r^3 S(r^2), S of degree 4, and cos r = 1 - r^2/2 + r^4 C(r^2), C of degree 3,
+//     on |r| <= pi/4 (mpmath chebyfit, coefficients rounded to double; relative errors 1.9e-14
+//     and 1.3e-12), by Estrin's scheme, each rounded to float;
+//  4. the quadrant n mod 4 swaps and negates them on the float bits: (sin, cos) of |x| = (s, c),
+//     (c, -s), (-s, -c), (-c, s); the sine then takes x's sign, so sin(-x) == -sin(x) and
+//     cos(-x) == cos(x) bit for bit, and sin(-0) == -0.
+// Every other step errs by about 2^-53 relative, so each float result is the rounding of a value
+// within about 1e-12 of the true one (tests/test_sin_cos.cpp: a strided sweep of the fast path
+// and the floats nearest every multiple of pi/2 below 2^20, against sinl / cosl).
+// Domain of the fast path: |x| <= 2^20 (n < 2^20). Beyond it, and for an infinity or a NaN,
+// std::sin and std::cos are called out of line (sin_cos_libm): their values, bit for bit, so an
+// infinity gives NaN and a NaN gives NaN, as before. A subnormal x gives (x, 1) exactly.
+//
+// Speed (docs/performance.md, "The scalar sine and cosine without libm"): the polynomial has about
+// the throughput of glibc's sincosf and no call, so independent calls gain most (rotation_x 1.8x,
+// the exponential maps 1.4-1.6x); its latency is about 20 cycles above glibc's for |x| < pi/4,
+// where glibc skips the reduction, so a long dependent chain of small angles (spline evaluation)
+// loses up to 10%. A branch to skip the reduction below pi/4 won that back but cost 30-45% on
+// random angles (mispredicted) and was not kept. Neither is the function forced inline: se3_exp
+// and quat exp were 1.2-1.6x slower with it.
+//
+// double and long double (where no wider type is at hand to round once from) and CUDA device code
+// (whose sincosf is fast) call std::sin and std::cos.
+#ifndef XFORM_DETAIL_SIN_COS_HPP
+#define XFORM_DETAIL_SIN_COS_HPP
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <type_traits>
+
+#include "../config.hpp"
+#include "bits.hpp"
+
+XFORM_NAMESPACE_BEGIN
+
+namespace detail {
+
+/// The sine and cosine of one angle.
+template <class T>
+struct sin_cos_pair {
+    T s;  ///< sin x
+    T c;  ///< cos x
+};
+
+/// The largest |x| that sin_cos<float> reduces itself (beyond it: std::sin and std::cos).
+inline constexpr float sin_cos_fast_limit = 0x1p20f;
+
+/// sin_cos<float>'s rare inputs, out of line: |x| > 2^20, infinities and NaN.
+XFORM_HD XFORM_COLD inline sin_cos_pair<float> sin_cos_libm(float x) noexcept { return {std::sin(x), std::cos(x)}; }
+
+/// {std::sin(x), std::cos(x)}. float: reduced and evaluated in double without branches, each
+/// rounded once (see the top of this file): 0.500002 ulp measured, 0.5001 asserted, where glibc's sinf
+/// and cosf are 0.56 ulp; |x| > 2^20, infinities and NaN are std's values. double, long double
+/// and CUDA device code: std::sin and std::cos themselves.
+template <class T>
+XFORM_HD inline sin_cos_pair<T> sin_cos(T x) noexcept {
+#if !defined(__CUDA_ARCH__)
+    if constexpr (std::is_same_v<T, float>) {
+        constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
+        constexpr double shift = 0x1.8p52;  // adding it rounds to an integer; low bits: the integer
+        // pi/2 = c1 + c2 + 3.5e-27; c1 has 32 significant bits
+        constexpr double c1 = 0x1.921fb544p+0, c2 = 0x1.0b4611a626331p-34;
+        // (sin r - r) / r^3 = s0 + s1 z + ... + s4 z^4, (cos r - 1 + z / 2) / z^2 = k0 + ... + k3 z^3,
+        // z = r^2 in [0, (pi/4)^2]
+        constexpr double s0 = -0x1.555555555516bp-3, s1 = 0x1.1111110fd3d39p-7, s2 = -0x1.a019fd9b346d6p-13;
+        constexpr double s3 = 0x1.71d9a9f2f92d5p-19, s4 = -0x1.aa285701d01b8p-26;
+        constexpr double k0 = 0x1.5555555502cf2p-5, k1 = -0x1.6c16bf54e65aep-10, k2 = 0x1.a015c47c8395cp-16;
+        constexpr double k3 = -0x1.25244dcc3a26dp-22;
+        const double xd = static_cast<double>(x), ax = std::fabs(xd);
+        if (!(ax <= static_cast<double>(sin_cos_fast_limit))) return sin_cos_libm(x);  // NaN too
+        const double t = ax * two_over_pi + shift;
+        std::uint64_t tb = 0;
+        std::memcpy(&tb, &t, sizeof tb);
+        const double n = t - shift;
+        const double r = (ax - n * c1) - n * c2;
+        // Estrin's scheme, grouped for the shortest dependency chain from r
+        const double z = r * r, z2 = z * z;
+        const double ps = ((s0 + s1 * z) + z2 * s2) + z2 * z * (s3 + s4 * z);
+        const double pc = (k0 + k1 * z) + z2 * (k2 + k3 * z);
+        const float sr = static_cast<float>(r + r * z * ps), cr = static_cast<float>((1.0 - 0.5 * z) + z2 * pc);
+        // quadrant q = n mod 4: (sin, cos)(|x|) = (sr, cr), (cr, -sr), (-sr, -cr), (-cr, sr); the
+        // sine then takes x's sign. Swaps and signs on the float bits: no branch, no FP work.
+        const std::uint32_t odd = static_cast<std::uint32_t>(tb & 1u), half = static_cast<std::uint32_t>(tb >> 1) & 1u;
+        const std::uint32_t swap = 0u - odd;  // all ones for odd n
+        const std::uint32_t sb = float_bits(sr), cb = float_bits(cr);
+        const std::uint32_t sign_s = (half ^ static_cast<std::uint32_t>(std::signbit(xd))) << 31, sign_c = (half ^ odd) << 31;
+        return {bits_float(((cb & swap) | (sb & ~swap)) ^ sign_s), bits_float(((sb & swap) | (cb & ~swap)) ^ sign_c)};
+    } else {
+        return {std::sin(x), std::cos(x)};
+    }
+#else
+    return {std::sin(x), std::cos(x)};
+#endif
+}
+
+} // namespace detail
+
+XFORM_NAMESPACE_END
+
+#endif // XFORM_DETAIL_SIN_COS_HPP

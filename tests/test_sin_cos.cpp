@@ -1,0 +1,180 @@
+// detail::sin_cos (include/xform/detail/sin_cos.hpp): the sine and cosine of one angle that the
+// scalar functions call instead of std::sin and std::cos (for float: Cody-Waite reduction and
+// both polynomials in double, without branches, each result rounded once to float).
+// What is proved:
+//  - accuracy: float within 0.5001 ulp of sinl / cosl of the same input (measured and printed,
+//    beside glibc's sinf / cosf on the same inputs): a strided sweep of every float of the fast
+//    path's range [-2^20, 2^20], and the floats nearest to every multiple n pi/2, n < 2^20, with
+//    their neighbours, where the reduced argument is smallest (down to 4.2e-9) and the reduction's
+//    error counts most;
+//  - sin(-x) == -sin(x) and cos(-x) == cos(x) bit for bit on the sweep; sin(+-0) == +-0,
+//    cos(+-0) == 1, a subnormal x gives (x, 1) exactly;
+//  - beyond the fast path (|x| > 2^20), infinities and NaN: std::sin and std::cos bit for bit
+//    (so an infinity gives NaN);
+//  - double and long double are std::sin and std::cos themselves, bit for bit.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+
+#include <xform/detail/sin_cos.hpp>
+
+#include "sincos_accuracy.hpp"
+#include "xform_test.hpp"
+
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(undefined_behavior_sanitizer)
+#define XT_SIN_COS_SANITIZED 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_UNDEFINED__)
+#define XT_SIN_COS_SANITIZED 1
+#endif
+
+namespace {
+
+using ld = long double;
+using xform::detail::sin_cos;
+using xform::detail::sin_cos_fast_limit;
+
+#if defined(XT_SIN_COS_SANITIZED)
+constexpr std::uint32_t kStride = 100003;
+constexpr long kMultipleStride = 211;
+#else
+constexpr std::uint32_t kStride = 1009;
+constexpr long kMultipleStride = 1;
+#endif
+
+// The bound asserted, in ulp of the float result: its one rounding (1/2), the polynomials'
+// relative errors (1.9e-14 and 1.3e-12, at most 2e-5 ulp), the reduction's (about 1e-12 relative
+// at the closest approach to a multiple of pi/2, 2e-5 ulp) and the double evaluation's roundings
+// (each about 2^-53, 2^-29 ulp), with room for the long double reference's own rounding (2^-64):
+// 0.5001. A polynomial coefficient off by 1e-9 (relative) fails it: 0.5002 to 0.5010 measured,
+// and a c2 of 17 bits 2.3 ulp.
+constexpr ld kUlp = 0.5001L;
+
+std::uint32_t bits_of(float x) {
+    std::uint32_t u;
+    std::memcpy(&u, &x, sizeof u);
+    return u;
+}
+
+struct worst_case {
+    ld sin_err = 0, cos_err = 0, std_sin_err = 0, std_cos_err = 0;
+    float sin_at = 0, cos_at = 0;
+    ld smallest = 1;  // the smallest |sin x| or |cos x| met: how close the inputs came to n pi/2
+    std::uint64_t count = 0, asymmetric = 0;
+    void check(float x) {
+        ld rs = 0, rc = 0;
+        xt::trig::reference(x, rs, rc);
+        const xform::detail::sin_cos_pair<float> p = sin_cos(x);
+        const ld es = xt::trig::ulp_error(p.s, rs), ec = xt::trig::ulp_error(p.c, rc);
+        if (!(es <= sin_err)) sin_err = es, sin_at = x;
+        if (!(ec <= cos_err)) cos_err = ec, cos_at = x;
+        std_sin_err = std::max(std_sin_err, xt::trig::ulp_error(std::sin(x), rs));
+        std_cos_err = std::max(std_cos_err, xt::trig::ulp_error(std::cos(x), rc));
+        if (x != 0.0f) smallest = std::min({smallest, std::fabs(rs), std::fabs(rc)});
+        const xform::detail::sin_cos_pair<float> m = sin_cos(-x);
+        if (bits_of(m.s) != (bits_of(p.s) ^ 0x80000000u) || bits_of(m.c) != bits_of(p.c)) ++asymmetric;
+        ++count;
+    }
+    void expect_within(const char* what) const {
+        EXPECT_LE(sin_err, kUlp) << what << ": sin at " << sin_at;
+        EXPECT_LE(cos_err, kUlp) << what << ": cos at " << cos_at;
+        EXPECT_EQ(asymmetric, 0u) << what;
+        std::printf("[measured] sin_cos<float>, %s (%llu floats and their negatives): sin %.6Lf ulp (at %a), cos %.6Lf ulp (at %a); "
+                    "std::sin %.4Lf, std::cos %.4Lf; smallest |sin| or |cos| %.3Lg\n",
+                    what, static_cast<unsigned long long>(count), sin_err, static_cast<double>(sin_at), cos_err,
+                    static_cast<double>(cos_at), std_sin_err, std_cos_err, smallest);
+    }
+};
+
+void expect_bitwise_std(float x) {
+    const xform::detail::sin_cos_pair<float> p = sin_cos(x);
+    const float s = std::sin(x), c = std::cos(x);
+    if (std::isnan(s)) {
+        EXPECT_TRUE(std::isnan(p.s)) << "sin " << x;
+    } else {
+        EXPECT_EQ(bits_of(p.s), bits_of(s)) << "sin " << x << ": " << p.s << " against " << s;
+    }
+    if (std::isnan(c)) {
+        EXPECT_TRUE(std::isnan(p.c)) << "cos " << x;
+    } else {
+        EXPECT_EQ(bits_of(p.c), bits_of(c)) << "cos " << x << ": " << p.c << " against " << c;
+    }
+}
+
+TEST(SinCos, FloatIsRoundedOnce) {
+    worst_case w;
+    const std::uint32_t limit = bits_of(sin_cos_fast_limit);
+    for (std::uint32_t b = 0; b <= limit; b += kStride) {
+        float x;
+        std::memcpy(&x, &b, sizeof x);
+        w.check(x);
+    }
+    for (const float x : {0.1f, 0.5f, 0.785398185f, 1.0f, 1.57079637f, 2.0f, 3.14159274f, 4.71238899f, 6.28318548f,
+                          100.0f, 1000.0f, sin_cos_fast_limit})
+        w.check(x), w.check(std::nextafter(x, 0.0f));
+    w.expect_within("strided sweep of [-2^20, 2^20]");
+}
+
+TEST(SinCos, NearMultiplesOfHalfPi) {
+    // the float nearest to n pi/2 and its two neighbours: there sin or cos is as small as the
+    // reduced argument, whose relative accuracy the reduction must keep
+    worst_case w;
+    const ld half_pi = std::acos(-1.0L) / 2;
+    for (long n = 1; n <= (1L << 20); n += kMultipleStride) {
+        const float f = static_cast<float>(half_pi * static_cast<ld>(n));
+        for (const float x : {std::nextafter(f, 0.0f), f, std::nextafter(f, 2e30f)})
+            if (x <= sin_cos_fast_limit) w.check(x);
+    }
+    w.expect_within("nearest floats to n pi/2, n <= 2^20");
+#if !defined(XT_SIN_COS_SANITIZED)
+    // the search reached the closest approach, 0x1.f9cbe2p+7 (n = 81): |cos| = 4.2e-9 there
+    EXPECT_LT(w.smallest, 4.3e-9L);
+#endif
+}
+
+TEST(SinCos, EdgesAndSpecialValues) {
+    const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+    const float tiny = std::numeric_limits<float>::denorm_min(), fmin = std::numeric_limits<float>::min();
+    // zeros keep their sign in the sine; subnormal and tiny x give (x, 1) exactly
+    for (const float x : {0.0f, -0.0f, tiny, -tiny, 3 * tiny, fmin, -fmin, 1e-20f, -1e-20f}) {
+        const xform::detail::sin_cos_pair<float> p = sin_cos(x);
+        EXPECT_EQ(bits_of(p.s), bits_of(x)) << x;
+        EXPECT_EQ(p.c, 1.0f) << x;
+    }
+    // beyond the fast path, infinities, NaN: std's values
+    const float above = std::nextafter(sin_cos_fast_limit, inf);
+    for (const float x : {above, -above, 3e6f, -1e10f, 1e30f, std::numeric_limits<float>::max(), inf, -inf, nan, -nan})
+        expect_bitwise_std(x);
+    EXPECT_TRUE(std::isnan(sin_cos(inf).s));
+    EXPECT_TRUE(std::isnan(sin_cos(-inf).c));
+    // the limit itself is on the fast path and within the bound
+    worst_case w;
+    w.check(sin_cos_fast_limit);
+    w.check(std::nextafter(sin_cos_fast_limit, 0.0f));
+    EXPECT_LE(std::max(w.sin_err, w.cos_err), kUlp);
+}
+
+TEST(SinCos, DoubleIsStdBitwise) {
+    xt::rng r(43);
+    for (int i = 0; i < 1000; ++i) {
+        const double x = static_cast<double>(r.uniform(-100, 100));
+        const xform::detail::sin_cos_pair<double> p = sin_cos(x);
+        const double s = std::sin(x), c = std::cos(x);
+        EXPECT_EQ(std::memcmp(&p.s, &s, sizeof s), 0) << x;
+        EXPECT_EQ(std::memcmp(&p.c, &c, sizeof c), 0) << x;
+    }
+}
+
+TEST(SinCos, LongDoubleIsStdBitwise) {
+    for (const ld x : {0.3L, -2.0L, 0.0L, 1e6L}) {
+        EXPECT_EQ(sin_cos(x).s, std::sin(x));
+        EXPECT_EQ(sin_cos(x).c, std::cos(x));
+    }
+}
+
+} // namespace
