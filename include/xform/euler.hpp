@@ -144,6 +144,43 @@ XFORM_HD XFORM_INLINE quat<T> axis_quat(int axis, T angle) noexcept {
     return quat<T>(vec3<T>(axis == 0 ? s : T(0), axis == 1 ? s : T(0), axis == 2 ? s : T(0)), c);
 }
 
+// The two axes after `axis` in cyclic order: (u, v) = (y, z), (z, x), (x, y).
+XFORM_HD constexpr int next_axis(int axis) noexcept { return axis == 2 ? 0 : axis + 1; }
+
+// m R_axis(angle), from sin and cos of the angle, touching only the two columns the rotation mixes
+// (R's column u is c e_u + s e_v, column v is -s e_u + c e_v): the full product's sums without
+// its terms in 0 or 1, 12 multiplications instead of 27. Each sum keeps the full product's order
+// (by column index), so the entries are the same but for the sign of a zero entry, and where m
+// holds an infinity, whose product with 0 the full product makes NaN.
+template <class T>
+XFORM_HD XFORM_INLINE mat3<T> times_axis_rotation(const mat3<T>& m, int axis, T s, T c) noexcept {
+    const int u = next_axis(axis), v = next_axis(u);
+    mat3<T> r = m;
+    if (u < v) {
+        r[u] = m[u] * c + m[v] * s;
+        r[v] = m[u] * -s + m[v] * c;
+    } else {
+        r[u] = m[v] * s + m[u] * c;
+        r[v] = m[v] * c + m[u] * -s;
+    }
+    return r;
+}
+
+// q (s e_axis, c): the Hamilton product with an axis quaternion without its terms in 0, 8
+// multiplications instead of 16; (u, v) the axes after `axis`: r_u = q_u c + q_v s,
+// r_v = q_v c - q_u s, r_axis = q_w s + q_axis c, r_w = q_w c - q_axis s. The same values as the
+// full product but for the sign of a zero component (and an infinity in q, as above).
+template <class T>
+XFORM_HD XFORM_INLINE quat<T> times_axis_quat(const quat<T>& q, int axis, T s, T c) noexcept {
+    const int u = next_axis(axis), v = next_axis(u);
+    const vec3<T> a = q.vec();
+    vec3<T> r;
+    r[u] = a[u] * c + a[v] * s;
+    r[v] = a[v] * c - a[u] * s;
+    r[axis] = q.w * s + a[axis] * c;
+    return quat<T>(r, q.w * c - a[axis] * s);
+}
+
 // Angles of the intrinsic sequence (a, b, c) from the order's sequence-order angles.
 template <class T>
 XFORM_HD constexpr euler_angles<T> to_intrinsic(const frame& f, const euler_angles<T>& e) noexcept {
@@ -177,14 +214,18 @@ XFORM_HD inline euler_result<T> finish(const frame& f, T a, T b, T c, T lock_mea
 // ---- compose -------------------------------------------------------------------------------------
 
 /// The rotation matrix of Euler angles `e` (sequence order) in `order`: the product of the three
-/// axis rotations (see the header comment), each as slide 12 writes it. Any angles, beyond 2 pi
-/// included; NaN gives NaN.
+/// axis rotations (see the header comment), each as slide 12 writes it, formed by mixing two
+/// columns per factor (24 multiplications, not the 54 of two full products: the same sums without
+/// their terms in 0, within 2 eps of the full product, tests/test_euler.cpp). Any angles, beyond
+/// 2 pi included; NaN gives NaN.
 template <class T>
 [[nodiscard]] XFORM_HD XFORM_INLINE mat3<T> euler_to_mat3(euler_order order, const euler_angles<T>& e) noexcept {
     const detail::frame f = detail::frame_of(order);
     const euler_angles<T> in = detail::to_intrinsic(f, e);
     const int third = f.proper ? f.i : f.k;
-    return detail::axis_rotation(f.i, in.first) * detail::axis_rotation(f.j, in.second) * detail::axis_rotation(third, in.third);
+    const detail::sin_cos_pair<T> b = detail::sin_cos(in.second), c = detail::sin_cos(in.third);
+    const mat3<T> m = detail::times_axis_rotation(detail::axis_rotation(f.i, in.first), f.j, b.s, b.c);
+    return detail::times_axis_rotation(m, third, c.s, c.c);
 }
 
 /// `euler_to_mat3` embedded in a 4x4 homogeneous rotation.
@@ -194,13 +235,16 @@ template <class T>
 }
 
 /// The unit quaternion of Euler angles `e` in `order`: the Hamilton product of the three axis
-/// quaternions in the same order as the matrices. w may be negative (no canonicalization).
+/// quaternions in the same order as the matrices, without the products' terms in 0 (16
+/// multiplications, not 32). w may be negative (no canonicalization). NaN gives NaN.
 template <class T>
 [[nodiscard]] XFORM_HD XFORM_INLINE quat<T> euler_to_quat(euler_order order, const euler_angles<T>& e) noexcept {
     const detail::frame f = detail::frame_of(order);
     const euler_angles<T> in = detail::to_intrinsic(f, e);
     const int third = f.proper ? f.i : f.k;
-    return detail::axis_quat(f.i, in.first) * detail::axis_quat(f.j, in.second) * detail::axis_quat(third, in.third);
+    const detail::sin_cos_pair<T> b = detail::sin_cos(in.second * T(0.5)), c = detail::sin_cos(in.third * T(0.5));
+    const quat<T> q = detail::times_axis_quat(detail::axis_quat(f.i, in.first), f.j, b.s, b.c);
+    return detail::times_axis_quat(q, third, c.s, c.c);
 }
 
 // ---- extract ---------------------------------------------------------------------------------------
