@@ -132,7 +132,7 @@ TEST(SinCos, NearMultiplesOfHalfPi) {
     }
     w.expect_within("nearest floats to n pi/2, n <= 2^20");
 #if !defined(XT_SIN_COS_SANITIZED)
-    // the search reached the closest approach, 0x1.f9cbe2p+7 (n = 81): |cos| = 4.2e-9 there
+    // the search reached the closest approach, 0x1.f9cbe2p+7 (n = 161): |cos| = 4.2e-9 there
     EXPECT_LT(w.smallest, 4.3e-9L);
 #endif
 }

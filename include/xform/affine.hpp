@@ -14,6 +14,7 @@
 #include <cmath>
 
 #include "angle.hpp"
+#include "detail/sin_cos.hpp"
 #include "inverse.hpp"
 #include "mat.hpp"
 #include "rotation.hpp"

@@ -29,6 +29,7 @@
 #include <limits>
 
 #include "detail/atan2.hpp"
+#include "detail/sin_cos.hpp"
 #include "affine.hpp"
 #include "mat.hpp"
 #include "quat.hpp"
@@ -149,9 +150,10 @@ XFORM_HD constexpr int next_axis(int axis) noexcept { return axis == 2 ? 0 : axi
 
 // m R_axis(angle), from sin and cos of the angle, touching only the two columns the rotation mixes
 // (R's column u is c e_u + s e_v, column v is -s e_u + c e_v): the full product's sums without
-// its terms in 0 or 1, 12 multiplications instead of 27. Each sum keeps the full product's order
-// (by column index), so the entries are the same but for the sign of a zero entry, and where m
-// holds an infinity, whose product with 0 the full product makes NaN.
+// its terms in 0 or 1, 12 multiplications instead of 27. Without multiply-add contraction the
+// entries are the full product's bit for bit but for the sign of a zero entry (and where m holds
+// an infinity, whose product with 0 the full product makes NaN); with it, the compiler fuses other
+// pairs than in the full product: within 2 eps (tests/test_euler.cpp).
 template <class T>
 XFORM_HD XFORM_INLINE mat3<T> times_axis_rotation(const mat3<T>& m, int axis, T s, T c) noexcept {
     const int u = next_axis(axis), v = next_axis(u);
@@ -168,8 +170,9 @@ XFORM_HD XFORM_INLINE mat3<T> times_axis_rotation(const mat3<T>& m, int axis, T 
 
 // q (s e_axis, c): the Hamilton product with an axis quaternion without its terms in 0, 8
 // multiplications instead of 16; (u, v) the axes after `axis`: r_u = q_u c + q_v s,
-// r_v = q_v c - q_u s, r_axis = q_w s + q_axis c, r_w = q_w c - q_axis s. The same values as the
-// full product but for the sign of a zero component (and an infinity in q, as above).
+// r_v = q_v c - q_u s, r_axis = q_w s + q_axis c, r_w = q_w c - q_axis s. As above: the full
+// product's values without contraction (but for the sign of a zero and an infinity in q), within
+// its rounding with it.
 template <class T>
 XFORM_HD XFORM_INLINE quat<T> times_axis_quat(const quat<T>& q, int axis, T s, T c) noexcept {
     const int u = next_axis(axis), v = next_axis(u);
@@ -217,7 +220,8 @@ XFORM_HD inline euler_result<T> finish(const frame& f, T a, T b, T c, T lock_mea
 /// axis rotations (see the header comment), each as slide 12 writes it, formed by mixing two
 /// columns per factor (24 multiplications, not the 54 of two full products: the same sums without
 /// their terms in 0, within 2 eps of the full product, tests/test_euler.cpp). Any angles, beyond
-/// 2 pi included; NaN gives NaN.
+/// 2 pi included; a NaN angle gives NaN in the entries it enters (the third angle's axis column
+/// keeps the first two rotations' values).
 template <class T>
 [[nodiscard]] XFORM_HD XFORM_INLINE mat3<T> euler_to_mat3(euler_order order, const euler_angles<T>& e) noexcept {
     const detail::frame f = detail::frame_of(order);
@@ -278,7 +282,9 @@ template <class T>
         // the first angle starts the dependent chain (atan2 -> sincos -> atan2): issue it first
         const T a = lock ? T(0) : detail::atan2_by_atan(-m(1, 2), m(2, 2));
         const T b = detail::atan2_by_atan(m(0, 2), cb);
-        const auto [sa, ca] = detail::sin_cos(a);
+        // std's sine and cosine, not detail::sin_cos: this chain (atan2 -> sincos -> atan2) is latency-
+        // bound, and glibc's sinf / cosf are shorter for |a| <= pi/4 (Clang: 1.2x slower with sin_cos)
+        const T sa = std::sin(a), ca = std::cos(a);
         const T n10 = ca * m(1, 0) + sa * m(2, 0);
         const T n11 = ca * m(1, 1) + sa * m(2, 1);
         const T c = detail::atan2_by_atan(n10, n11);
@@ -290,7 +296,7 @@ template <class T>
     const bool lock = sb <= tol;
     const T a = lock ? T(0) : detail::atan2_by_atan(m(1, 0), -m(2, 0));
     const T b = detail::atan2_by_atan(sb, m(0, 0));
-    const auto [sa, ca] = detail::sin_cos(a);
+    const T sa = std::sin(a), ca = std::cos(a);  // std, as above
     const T n12 = ca * m(1, 2) + sa * m(2, 2);
     const T n11 = ca * m(1, 1) + sa * m(2, 1);
     const T c = detail::atan2_by_atan(-n12, n11);

@@ -80,7 +80,7 @@ template <class T>
     const T alpha = detail::atan2_by_atan(a, c.w);
     const T phi = t * alpha;
     // std's sine and cosine, not detail::sin_cos: with it GCC no longer inlined the arc tangent
-    // above into pow, which measured 1.24x slower (docs/performance.md)
+    // above into pow, which measured 1.25-1.3x slower (docs/performance.md)
     const T sp = std::sin(phi), cp = std::cos(phi);
     if (alpha < detail::limits<T>::min()) {
         // a subnormal half angle keeps few bits: sin(t alpha) / a = t sinc(t alpha) alpha / a with

@@ -34,6 +34,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "detail/sin_cos.hpp"
 #include "mat.hpp"
 #include "quat.hpp"
 #include "rigid.hpp"

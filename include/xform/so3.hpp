@@ -41,6 +41,7 @@
 #include <utility>
 
 #include "detail/atan2.hpp"
+#include "detail/sin_cos.hpp"
 #include "angle.hpp"
 #include "mat.hpp"
 #include "quat.hpp"

@@ -1,5 +1,5 @@
-// xform: selection by bit masks and the bits of a float, for the branch-free kernels
-// (detail/atan2.hpp, detail/sin_cos.hpp, detail/sincos.hpp).
+// xform: selection by bit masks (detail/atan2.hpp) and the bits of a float (detail/sin_cos.hpp,
+// detail/sincos.hpp), for the branch-free kernels.
 #ifndef XFORM_DETAIL_BITS_HPP
 #define XFORM_DETAIL_BITS_HPP
 
@@ -23,16 +23,6 @@ XFORM_HD XFORM_INLINE double select_bits(bool c, double x, double y) noexcept {
     const std::uint64_t r = (bx & m) | (by & ~m);
     double out = 0;
     std::memcpy(&out, &r, sizeof out);
-    return out;
-}
-
-/// -x where c, else x, by flipping the sign bit (exact, NaN included; no branch).
-XFORM_HD XFORM_INLINE double negate_if(bool c, double x) noexcept {
-    std::uint64_t b = 0;
-    std::memcpy(&b, &x, sizeof b);
-    b ^= static_cast<std::uint64_t>(c) << 63;
-    double out = 0;
-    std::memcpy(&out, &b, sizeof out);
     return out;
 }
 

@@ -3,15 +3,16 @@
 // quaternions, axis-angle, the exponential maps (rotation vector, quaternion exp, SE(3)), the
 // Euler extraction's middle step and uniform random rotations. Where only a sine is needed (slerp's
 // weights, (t - sin t) / t) std::sin stays: glibc's sinf of one small argument is shorter.
-// So does quaternion pow: with sin_cos in it, GCC stopped inlining pow's arc tangent (1.24x
-// slower).
+// So do quaternion pow (with sin_cos in it, GCC stopped inlining pow's arc tangent: 1.25-1.3x
+// slower) and the Euler extraction from a matrix (a latency-bound chain: 1.2x slower with Clang).
 //
 // For float, glibc's sinf and cosf (which GCC merges into one sincosf call) are within 0.56 ulp.
 // Here the argument is reduced and both polynomials evaluated in double, inline and without
-// branches, and each result rounded once to float (0.500002 ulp measured; 0.5001 asserted):
+// branches, and each result rounded once to float (0.500011 ulp measured over every float of
+// [-pi, pi], tests/sweep_sincos.cpp; 0.5001 asserted):
 //  1. n = nearest integer to |x| 2/pi, by adding 1.5 * 2^52 (the low bits of the sum are n mod 4);
-//  2. r = (|x| - n c1) - n c2, Cody-Waite with pi/2 = c1 + c2 + 3.5e-27: c1 has 32 significant
-//     bits, so n c1 and the first difference are exact for n < 2^21 (fused or not), and r errs
+//  2. r = (|x| - n c1) - n c2, Cody-Waite with pi/2 = c1 + c2 + 3.5e-27: c1 has 31 significant
+//     bits, so n c1 and the first difference are exact for n < 2^22 (fused or not), and r errs
 //     by n 3.5e-27 plus one rounding of n c2 and of the difference. No float of the fast path
 //     comes closer to a multiple of pi/2 than 4.2e-9 (2^-27.8, at 0x1.f9cbe2p+7: every multiple
 //     n < 2^21 searched in __float128), so r keeps a relative accuracy of 1e-12 there (2e-5 of
@@ -30,15 +31,16 @@
 // infinity gives NaN and a NaN gives NaN, as before. A subnormal x gives (x, 1) exactly.
 //
 // Speed (docs/performance.md, "The scalar sine and cosine without libm"): the polynomial has about
-// the throughput of glibc's sincosf and no call, so independent calls gain most (rotation_x 1.8x,
-// the exponential maps 1.4-1.6x); its latency is about 20 cycles above glibc's for |x| < pi/4,
-// where glibc skips the reduction, so a long dependent chain of small angles (spline evaluation)
-// loses up to 10%. A branch to skip the reduction below pi/4 won that back but cost 30-45% on
-// random angles (mispredicted) and was not kept. Neither is the function forced inline: se3_exp
-// and quat exp were 1.2-1.6x slower with it.
+// the throughput of glibc's sincosf and no call, so independent calls gain most (the axis
+// rotations 2-2.5x, the exponential maps 1.45-1.8x); its latency is 4-7 ns above glibc's for
+// |x| < pi/4, where glibc skips the reduction, so a long dependent chain of small angles loses
+// (spline evaluation 1.15x slower, squad's intermediate point 1.03-1.08x). A branch to skip the
+// reduction below pi/4 won that back but cost 30-45% on random angles (mispredicted) and was not
+// kept. Neither is the function forced inline: se3_exp and quat exp were 1.2-1.6x slower with it.
 //
-// double and long double (where no wider type is at hand to round once from) and CUDA device code
-// (whose sincosf is fast) call std::sin and std::cos.
+// double and long double (where no wider type is at hand to round once from), CUDA device code
+// (whose sincosf is fast), -ffast-math builds and targets with excess precision call std::sin and
+// std::cos.
 #ifndef XFORM_DETAIL_SIN_COS_HPP
 #define XFORM_DETAIL_SIN_COS_HPP
 
@@ -54,6 +56,15 @@ XFORM_NAMESPACE_BEGIN
 
 namespace detail {
 
+// The polynomial path needs double arithmetic evaluated as written: not under -ffast-math (which
+// may fold (t + 1.5 * 2^52) - 1.5 * 2^52 back to t) nor with excess precision (x87,
+// FLT_EVAL_METHOD != 0); there, and in CUDA device code, sin_cos is std::sin and std::cos.
+#if !defined(__CUDA_ARCH__) && !defined(__FAST_MATH__) && (!defined(__FLT_EVAL_METHOD__) || __FLT_EVAL_METHOD__ == 0)
+#define XFORM_DETAIL_SIN_COS_POLY 1
+#else
+#define XFORM_DETAIL_SIN_COS_POLY 0
+#endif
+
 /// The sine and cosine of one angle.
 template <class T>
 struct sin_cos_pair {
@@ -68,16 +79,16 @@ inline constexpr float sin_cos_fast_limit = 0x1p20f;
 XFORM_HD XFORM_COLD inline sin_cos_pair<float> sin_cos_libm(float x) noexcept { return {std::sin(x), std::cos(x)}; }
 
 /// {std::sin(x), std::cos(x)}. float: reduced and evaluated in double without branches, each
-/// rounded once (see the top of this file): 0.500002 ulp measured, 0.5001 asserted, where glibc's sinf
+/// rounded once (see the top of this file): 0.500011 ulp measured, 0.5001 asserted, where glibc's sinf
 /// and cosf are 0.56 ulp; |x| > 2^20, infinities and NaN are std's values. double, long double
 /// and CUDA device code: std::sin and std::cos themselves.
 template <class T>
 XFORM_HD inline sin_cos_pair<T> sin_cos(T x) noexcept {
-#if !defined(__CUDA_ARCH__)
+#if XFORM_DETAIL_SIN_COS_POLY
     if constexpr (std::is_same_v<T, float>) {
         constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
         constexpr double shift = 0x1.8p52;  // adding it rounds to an integer; low bits: the integer
-        // pi/2 = c1 + c2 + 3.5e-27; c1 has 32 significant bits
+        // pi/2 = c1 + c2 + 3.5e-27; c1 has 31 significant bits
         constexpr double c1 = 0x1.921fb544p+0, c2 = 0x1.0b4611a626331p-34;
         // (sin r - r) / r^3 = s0 + s1 z + ... + s4 z^4, (cos r - 1 + z / 2) / z^2 = k0 + ... + k3 z^3,
         // z = r^2 in [0, (pi/4)^2]
