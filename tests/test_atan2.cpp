@@ -25,21 +25,12 @@
 #include "sincos_accuracy.hpp"
 #include "xform_test.hpp"
 
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(undefined_behavior_sanitizer)
-#define XT_ATAN2_SANITIZED 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_UNDEFINED__)
-#define XT_ATAN2_SANITIZED 1
-#endif
-
 namespace {
 
 using ld = long double;
 using xform::detail::atan2_by_atan;
 
-#if defined(XT_ATAN2_SANITIZED)
+#if defined(XT_SANITIZED)
 constexpr std::uint32_t kStride = 99991;
 constexpr int kRandom = 20000;
 #else

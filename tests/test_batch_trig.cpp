@@ -39,15 +39,6 @@
 #include "sincos_accuracy.hpp"
 #include "xform_test.hpp"
 
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(undefined_behavior_sanitizer)
-#define XT_TRIG_SANITIZED 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__)
-#define XT_TRIG_SANITIZED 1
-#endif
-
 namespace {
 
 using xt::ld;
@@ -67,7 +58,7 @@ constexpr ld kExpMat3VsScalar = 3, kExpMat3VsRef = 3;
 
 constexpr std::size_t kSizes[] = {0, 1, 2, 3, 7, 31, 255, 256, 257, 1000};
 
-#if defined(XT_TRIG_SANITIZED)
+#if defined(XT_SANITIZED)
 constexpr std::uint32_t kPiStride = 997, kWideStride = 99991, kAtanStride = 99991;
 constexpr int kAtanRandom = 20000;
 #else

@@ -24,22 +24,13 @@
 #include "sincos_accuracy.hpp"
 #include "xform_test.hpp"
 
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(undefined_behavior_sanitizer)
-#define XT_SIN_COS_SANITIZED 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_UNDEFINED__)
-#define XT_SIN_COS_SANITIZED 1
-#endif
-
 namespace {
 
 using ld = long double;
 using xform::detail::sin_cos;
 using xform::detail::sin_cos_fast_limit;
 
-#if defined(XT_SIN_COS_SANITIZED)
+#if defined(XT_SANITIZED)
 constexpr std::uint32_t kStride = 100003;
 constexpr long kMultipleStride = 211;
 #else
@@ -131,7 +122,7 @@ TEST(SinCos, NearMultiplesOfHalfPi) {
             if (x <= sin_cos_fast_limit) w.check(x);
     }
     w.expect_within("nearest floats to n pi/2, n <= 2^20");
-#if !defined(XT_SIN_COS_SANITIZED)
+#if !defined(XT_SANITIZED)
     // the search reached the closest approach, 0x1.f9cbe2p+7 (n = 161): |cos| = 4.2e-9 there
     EXPECT_LT(w.smallest, 4.3e-9L);
 #endif

@@ -74,22 +74,19 @@ template <class T, std::enable_if_t<is_scalar_v<T>, int> = 0>
 /// Rotation about x (slide 12): rows [1 0 0; 0 c -s; 0 s c]. Takes y to z for +90 degrees.
 template <class A, class T = angle_scalar_t<A>>
 [[nodiscard]] XFORM_HD inline mat3<T> rotation_x(A angle) noexcept {
-    const detail::sin_cos_pair<T> sc = detail::sin_cos(static_cast<T>(angle));
-    const T c = sc.c, s = sc.s;
+    const auto [s, c] = detail::sin_cos(static_cast<T>(angle));
     return {{1, 0, 0}, {0, c, s}, {0, -s, c}};
 }
 /// Rotation about y (slide 12): rows [c 0 s; 0 1 0; -s 0 c]. Takes z to x for +90 degrees.
 template <class A, class T = angle_scalar_t<A>>
 [[nodiscard]] XFORM_HD inline mat3<T> rotation_y(A angle) noexcept {
-    const detail::sin_cos_pair<T> sc = detail::sin_cos(static_cast<T>(angle));
-    const T c = sc.c, s = sc.s;
+    const auto [s, c] = detail::sin_cos(static_cast<T>(angle));
     return {{c, 0, -s}, {0, 1, 0}, {s, 0, c}};
 }
 /// Rotation about z (slide 12): rows [c -s 0; s c 0; 0 0 1]. Takes x to y for +90 degrees.
 template <class A, class T = angle_scalar_t<A>>
 [[nodiscard]] XFORM_HD inline mat3<T> rotation_z(A angle) noexcept {
-    const detail::sin_cos_pair<T> sc = detail::sin_cos(static_cast<T>(angle));
-    const T c = sc.c, s = sc.s;
+    const auto [s, c] = detail::sin_cos(static_cast<T>(angle));
     return {{c, s, 0}, {-s, c, 0}, {0, 0, 1}};
 }
 /// Rotation by `angle` about `unit_axis` (Rodrigues; same as `mat3_from_axis_angle`).
@@ -265,15 +262,13 @@ template <class T, std::enable_if_t<is_scalar_v<T>, int> = 0>
 /// Counter-clockwise rotation by `angle`: rows [c -s 0; s c 0; 0 0 1].
 template <class A, class T = angle_scalar_t<A>>
 [[nodiscard]] XFORM_HD inline mat3<T> rotation(A angle) noexcept {
-    const detail::sin_cos_pair<T> sc = detail::sin_cos(static_cast<T>(angle));
-    const T c = sc.c, s = sc.s;
+    const auto [s, c] = detail::sin_cos(static_cast<T>(angle));
     return {{c, s, 0}, {-s, c, 0}, {0, 0, 1}};
 }
 /// Rotation by `angle` about `point`: [R, p - R p].
 template <class T>
 [[nodiscard]] XFORM_HD inline mat3<T> rotation_about_point(type_identity_t<T> angle, const vec2<T>& point) noexcept {
-    const detail::sin_cos_pair<T> sc = detail::sin_cos(static_cast<T>(angle));
-    const T c = sc.c, s = sc.s;
+    const auto [s, c] = detail::sin_cos(static_cast<T>(angle));
     const vec2<T> rp(c * point.x - s * point.y, s * point.x + c * point.y);
     return {{c, s, 0}, {-s, c, 0}, {point.x - rp.x, point.y - rp.y, 1}};
 }

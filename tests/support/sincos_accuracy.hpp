@@ -1,6 +1,6 @@
-// Test support for include/xform/detail/sincos.hpp: the error of the vectorized float sine and
-// cosine in ulp, over a range of float bit patterns, against long double references of the float
-// input. Shared by tests/test_batch_trig.cpp (exhaustive on [-pi, pi] at -O2, strided under the
+// Test support for include/xform/detail/sincos.hpp (and detail/sin_cos.hpp through sweep_with):
+// the error of a float sine and cosine in ulp, over a range of float bit patterns, against long
+// double references of the float input. Shared by tests/test_batch_trig.cpp (exhaustive on [-pi, pi] at -O2, strided under the
 // sanitizers) and tests/sweep_sincos.cpp (exhaustive everywhere).
 //
 // Reference: sinl / cosl of the float input for |x| >= 2^-12; below that, the Taylor series to
@@ -13,6 +13,7 @@
 #define XFORM_TEST_SINCOS_ACCURACY_HPP
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <vector>
@@ -60,8 +61,10 @@ struct sweep_result {
     std::uint64_t asymmetric = 0;  ///< x where sin(-x) != -sin(x) or cos(-x) != cos(x) bitwise
 };
 
-/// Every `stride`-th float bit pattern in [lo_bits, hi_bits] (positive floats), and its negative.
-inline sweep_result sweep(std::uint32_t lo_bits, std::uint32_t hi_bits, std::uint32_t stride) {
+/// Every `stride`-th float bit pattern in [lo_bits, hi_bits] (positive floats), and its negative,
+/// through fill(x, s, c, n), which writes the sines and cosines of x[0..n) to s and c.
+template <class Fill>
+sweep_result sweep_with(std::uint32_t lo_bits, std::uint32_t hi_bits, std::uint32_t stride, Fill fill) {
     constexpr std::size_t B = 4096;
     std::vector<float> x(2 * B), s(2 * B), c(2 * B);
     sweep_result r;
@@ -71,8 +74,8 @@ inline sweep_result sweep(std::uint32_t lo_bits, std::uint32_t hi_bits, std::uin
             x[n] = from_bits(static_cast<std::uint32_t>(b));
             x[B + n] = -x[n];
         }
-        xform::detail::sincos_n(x.data(), s.data(), c.data(), n);
-        xform::detail::sincos_n(x.data() + B, s.data() + B, c.data() + B, n);
+        fill(x.data(), s.data(), c.data(), n);
+        fill(x.data() + B, s.data() + B, c.data() + B, n);
         for (std::size_t i = 0; i < n; ++i) {
             ld rs, rc;
             reference(x[i], rs, rc);
@@ -90,6 +93,13 @@ inline sweep_result sweep(std::uint32_t lo_bits, std::uint32_t hi_bits, std::uin
         r.count += 2 * n;
     }
     return r;
+}
+
+/// sweep_with through the vectorized kernel (detail/sincos.hpp).
+inline sweep_result sweep(std::uint32_t lo_bits, std::uint32_t hi_bits, std::uint32_t stride) {
+    return sweep_with(lo_bits, hi_bits, stride, [](const float* x, float* s, float* c, std::size_t n) {
+        xform::detail::sincos_n(x, s, c, n);
+    });
 }
 
 /// Float bit patterns of pi (the float just above pi: every float of [0, pi] is below it) and

@@ -18,6 +18,18 @@
 #include <string>
 #include <type_traits>
 
+// XT_SANITIZED: defined to 1 in a build with AddressSanitizer (GCC or Clang) or Clang's
+// UndefinedBehaviorSanitizer, where the long accuracy sweeps take a coarser stride (GCC defines no
+// macro for UBSan: its builds keep the full sweeps).
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(undefined_behavior_sanitizer)
+#define XT_SANITIZED 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) && !defined(XT_SANITIZED)
+#define XT_SANITIZED 1
+#endif
+
 namespace xt {
 
 /// True where the compiler may contract `a * b + c` into a fused multiply-add: the target has
