@@ -11,13 +11,19 @@
 //    cos(+-0) == 1, a subnormal x gives (x, 1) exactly;
 //  - beyond the fast path (|x| > 2^20), infinities and NaN: std::sin and std::cos bit for bit
 //    (so an infinity gives NaN);
-//  - double and long double are std::sin and std::cos themselves, bit for bit.
+//  - double and long double are std::sin and std::cos themselves, bit for bit;
+//  - sin_cos4, four angles at once (one vector of doubles where the compiler has vector
+//    extensions): every lane is sin_cos of its angle bit for bit, on random floats of the fast
+//    path, on the floats nearest n pi/2, and with special values (zeros, subnormals, the limit and
+//    beyond, infinities, NaN) in every lane beside ordinary ones; the vector form is selected where
+//    it is documented to be.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <random>
 
 #include <xform/detail/sin_cos.hpp>
 
@@ -33,9 +39,13 @@ using xform::detail::sin_cos_fast_limit;
 #if defined(XT_SANITIZED)
 constexpr std::uint32_t kStride = 100003;
 constexpr long kMultipleStride = 211;
+constexpr int kLaneCases = 20000;  // sin_cos4's random quadruples
+constexpr long kLaneMultipleStride = 4099;
 #else
 constexpr std::uint32_t kStride = 1009;
 constexpr long kMultipleStride = 1;
+constexpr int kLaneCases = 1000000;
+constexpr long kLaneMultipleStride = 7;
 #endif
 
 // The bound asserted, in ulp of the float result: its one rounding (1/2), the polynomials'
@@ -51,6 +61,13 @@ std::uint32_t bits_of(float x) {
     std::memcpy(&u, &x, sizeof u);
     return u;
 }
+float from_bits(std::uint32_t u) {
+    float x;
+    std::memcpy(&x, &u, sizeof x);
+    return x;
+}
+// The bits of the largest float of the fast path, 2^20.
+std::uint32_t float_bits_max_fast() { return bits_of(sin_cos_fast_limit); }
 
 struct worst_case {
     ld sin_err = 0, cos_err = 0, std_sin_err = 0, std_cos_err = 0;
@@ -148,6 +165,103 @@ TEST(SinCos, EdgesAndSpecialValues) {
     w.check(sin_cos_fast_limit);
     w.check(std::nextafter(sin_cos_fast_limit, 0.0f));
     EXPECT_LE(std::max(w.sin_err, w.cos_err), kUlp);
+}
+
+// sin_cos4's lanes against sin_cos one at a time; both NaN counts as equal (the payload may differ
+// between the vector and the scalar conversion).
+struct lanes_check {
+    std::uint64_t lanes = 0, differing = 0;
+    void check(float x0, float x1, float x2, float x3) {
+        const float x[4] = {x0, x1, x2, x3};
+        const xform::detail::sin_cos_quad<float> q = xform::detail::sin_cos4(x0, x1, x2, x3);
+        for (int i = 0; i < 4; ++i) {
+            const xform::detail::sin_cos_pair<float> p = sin_cos(x[i]);
+            const bool s_same = bits_of(p.s) == bits_of(q.s[i]) || (std::isnan(p.s) && std::isnan(q.s[i]));
+            const bool c_same = bits_of(p.c) == bits_of(q.c[i]) || (std::isnan(p.c) && std::isnan(q.c[i]));
+            ++lanes;
+            if (!(s_same && c_same)) {
+                if (++differing <= 5) ADD_FAILURE() << "lane " << i << " of sin_cos4 at " << std::hexfloat << x[i] << ": (" << q.s[i] << ", " << q.c[i] << ") against sin_cos's (" << p.s << ", " << p.c << ")";
+            }
+        }
+    }
+};
+
+TEST(SinCos4, EveryLaneIsSinCosBitwise) {
+    lanes_check l;
+    xt::rng r(47);
+    std::uniform_int_distribution<std::uint32_t> bits(0, float_bits_max_fast());
+    const int n = kLaneCases;
+    for (int i = 0; i < n; ++i) {
+        float x[4];
+        for (float& v : x) {
+            const std::uint32_t b = bits(r.engine());  // |x| <= 2^20, every binade alike
+            v = from_bits(b | (static_cast<std::uint32_t>(r.engine()()) & 0x80000000u));
+        }
+        l.check(x[0], x[1], x[2], x[3]);
+    }
+    // uniform angles of a few turns, the common case
+    for (int i = 0; i < n; ++i) {
+        const float a = static_cast<float>(r.uniform(-20, 20)), b = static_cast<float>(r.uniform(-20, 20));
+        const float c = static_cast<float>(r.uniform(-20, 20)), d = static_cast<float>(r.uniform(-20, 20));
+        l.check(a, b, c, d);
+    }
+    // the floats nearest n pi/2 (the smallest reduced arguments), each in a different lane
+    for (long k = 1; k < (1L << 20); k += kLaneMultipleStride) {
+        const float x = static_cast<float>(static_cast<ld>(k) * 1.570796326794896619231321691639751442L);
+        l.check(x, std::nextafter(x, 0.0f), -std::nextafter(x, 2 * x), static_cast<float>(k % 4));
+        l.check(-x, 0.5f, x, std::nextafter(x, 0.0f));
+    }
+    EXPECT_EQ(l.differing, 0u) << "of " << l.lanes << " lanes";
+    std::printf("[measured] sin_cos4: %llu of %llu lanes differ from sin_cos (vector form: %d)\n",
+                static_cast<unsigned long long>(l.differing), static_cast<unsigned long long>(l.lanes), XFORM_DETAIL_SIN_COS4_VECTOR);
+}
+
+TEST(SinCos4, SpecialValuesInEveryLane) {
+    const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+    const float tiny = std::numeric_limits<float>::denorm_min();
+    const float above = std::nextafter(sin_cos_fast_limit, inf);
+    const float specials[] = {0.0f, -0.0f, tiny, -tiny, std::numeric_limits<float>::min(), sin_cos_fast_limit,
+                              -sin_cos_fast_limit, above, -above, 1e30f, std::numeric_limits<float>::max(), inf, -inf, nan, -nan};
+    const float ordinary[] = {2.0f, -5.0f, 100.25f, -3.14159274f};  // quadrants 1, 3, 0, 2
+    lanes_check l;
+    for (const float sp : specials) {
+        for (int lane = 0; lane < 4; ++lane) {
+            float x[4] = {ordinary[0], ordinary[1], ordinary[2], ordinary[3]};
+            x[lane] = sp;
+            l.check(x[0], x[1], x[2], x[3]);
+        }
+        l.check(sp, sp, sp, sp);
+    }
+    EXPECT_EQ(l.differing, 0u) << "of " << l.lanes << " lanes";
+    // the fallback keeps std's values: an infinity in one lane gives NaN there and the ordinary
+    // lanes their own values
+    const xform::detail::sin_cos_quad<float> q = xform::detail::sin_cos4(0.7f, inf, -0.0f, 2.0f);
+    EXPECT_TRUE(std::isnan(q.s[1]) && std::isnan(q.c[1]));
+    EXPECT_EQ(bits_of(q.s[2]), bits_of(-0.0f));
+    EXPECT_EQ(q.c[2], 1.0f);
+    EXPECT_EQ(q.s[0], sin_cos(0.7f).s);
+}
+
+TEST(SinCos4, VectorFormWhereDocumented) {
+#if XFORM_DETAIL_SIN_COS_POLY && XFORM_VECTOR_KERNELS
+    EXPECT_EQ(XFORM_DETAIL_SIN_COS4_VECTOR, 1);
+#else
+    EXPECT_EQ(XFORM_DETAIL_SIN_COS4_VECTOR, 0);
+#endif
+#if (defined(__x86_64__) || defined(__aarch64__)) && !defined(XFORM_NO_SIMD) && !defined(__FAST_MATH__) && \
+    (defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 12))
+    EXPECT_EQ(XFORM_DETAIL_SIN_COS4_VECTOR, 1) << "x86-64 and aarch64 with GCC 12+ or Clang take the vector form";
+#endif
+}
+
+TEST(SinCos4, DoubleIsStdBitwise) {
+    const xform::detail::sin_cos_quad<double> q = xform::detail::sin_cos4(0.3, -2.0, 1e6, 7.25);
+    const double x[4] = {0.3, -2.0, 1e6, 7.25};
+    for (int i = 0; i < 4; ++i) {
+        const double s = std::sin(x[i]), c = std::cos(x[i]);
+        EXPECT_EQ(std::memcmp(&q.s[i], &s, sizeof s), 0) << x[i];
+        EXPECT_EQ(std::memcmp(&q.c[i], &c, sizeof c), 0) << x[i];
+    }
 }
 
 TEST(SinCos, DoubleIsStdBitwise) {

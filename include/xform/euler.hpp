@@ -135,13 +135,17 @@ XFORM_HD inline T wrap_pi(T a) noexcept {
     return a;
 }
 
+// The rotation about `axis` of the angle whose sine and cosine are s and c: linear::rotation_x,
+// _y or _z's matrix (slide 12).
 template <class T>
-XFORM_HD XFORM_INLINE mat3<T> axis_rotation(int axis, T angle) noexcept {
-    return axis == 0 ? linear::rotation_x(angle) : (axis == 1 ? linear::rotation_y(angle) : linear::rotation_z(angle));
+XFORM_HD XFORM_INLINE mat3<T> axis_rotation(int axis, T s, T c) noexcept {
+    if (axis == 0) return {{1, 0, 0}, {0, c, s}, {0, -s, c}};
+    if (axis == 1) return {{c, 0, -s}, {0, 1, 0}, {s, 0, c}};
+    return {{c, s, 0}, {-s, c, 0}, {0, 0, 1}};
 }
+// The quaternion (s e_axis, c): about `axis`, of the angle whose half has sine s and cosine c.
 template <class T>
-XFORM_HD XFORM_INLINE quat<T> axis_quat(int axis, T angle) noexcept {
-    const auto [s, c] = sin_cos(angle * T(0.5));
+XFORM_HD XFORM_INLINE quat<T> axis_quat(int axis, T s, T c) noexcept {
     return quat<T>(vec3<T>(axis == 0 ? s : T(0), axis == 1 ? s : T(0), axis == 2 ? s : T(0)), c);
 }
 
@@ -227,9 +231,9 @@ template <class T>
     const detail::frame f = detail::frame_of(order);
     const euler_angles<T> in = detail::to_intrinsic(f, e);
     const int third = f.proper ? f.i : f.k;
-    const detail::sin_cos_pair<T> b = detail::sin_cos(in.second), c = detail::sin_cos(in.third);
-    const mat3<T> m = detail::times_axis_rotation(detail::axis_rotation(f.i, in.first), f.j, b.s, b.c);
-    return detail::times_axis_rotation(m, third, c.s, c.c);
+    const detail::sin_cos_quad<T> sc = detail::sin_cos4(in.first, in.second, in.third, T(0));
+    const mat3<T> m = detail::times_axis_rotation(detail::axis_rotation(f.i, sc.s[0], sc.c[0]), f.j, sc.s[1], sc.c[1]);
+    return detail::times_axis_rotation(m, third, sc.s[2], sc.c[2]);
 }
 
 /// `euler_to_mat3` embedded in a 4x4 homogeneous rotation.
@@ -246,9 +250,9 @@ template <class T>
     const detail::frame f = detail::frame_of(order);
     const euler_angles<T> in = detail::to_intrinsic(f, e);
     const int third = f.proper ? f.i : f.k;
-    const detail::sin_cos_pair<T> b = detail::sin_cos(in.second * T(0.5)), c = detail::sin_cos(in.third * T(0.5));
-    const quat<T> q = detail::times_axis_quat(detail::axis_quat(f.i, in.first), f.j, b.s, b.c);
-    return detail::times_axis_quat(q, third, c.s, c.c);
+    const detail::sin_cos_quad<T> sc = detail::sin_cos4(in.first * T(0.5), in.second * T(0.5), in.third * T(0.5), T(0));
+    const quat<T> q = detail::times_axis_quat(detail::axis_quat(f.i, sc.s[0], sc.c[0]), f.j, sc.s[1], sc.c[1]);
+    return detail::times_axis_quat(q, third, sc.s[2], sc.c[2]);
 }
 
 // ---- extract ---------------------------------------------------------------------------------------

@@ -19,19 +19,32 @@
 #include <cmath>
 
 #include "detail/atan2.hpp"
+#include "detail/sin_cos.hpp"
 #include "quat.hpp"
 
 XFORM_NAMESPACE_BEGIN
 
 namespace detail {
+// Where slerp's sines come from. `lanes`: sin4, the three sines in one evaluation of the four-lane
+// polynomial (detail/sin_cos.hpp), for the throughput of independent slerps (1.4x that of glibc's
+// three sinf calls). `libm`: std::sin, whose latency is shorter for angles below pi/4 (glibc skips
+// the reduction there: 8.5 ns against 21), for squad's chain of slerps two deep (1.1-1.2x faster
+// so).
+enum class slerp_sines { lanes, libm };
+
 // The weights form of slerp on the arc from q0 to q1 of 4D angle omega in [0, pi/2]:
 // sin((1 - t) omega) / sin(omega) q0 + sin(t omega) / sin(omega) q1. Exactly q0 at t = 0 and q1
 // at t = 1; omega == 0 (q0 == q1, or both zero) is the only special case: the linear blend.
-template <class T>
+template <slerp_sines S = slerp_sines::lanes, class T>
 XFORM_HD inline quat<T> slerp_weights(const quat<T>& q0, const quat<T>& q1, T omega, T t) noexcept {
     if (omega == T(0)) return q0 * (T(1) - t) + q1 * t;
-    const T s = std::sin(omega);
-    return q0 * (std::sin((T(1) - t) * omega) / s) + q1 * (std::sin(t * omega) / s);
+    if constexpr (S == slerp_sines::libm) {
+        const T s = std::sin(omega);
+        return q0 * (std::sin((T(1) - t) * omega) / s) + q1 * (std::sin(t * omega) / s);
+    } else {
+        const sin_quad<T> w = sin4(omega, (T(1) - t) * omega, t * omega, T(0));
+        return q0 * (w.s[1] / w.s[0]) + q1 * (w.s[2] / w.s[0]);
+    }
 }
 
 // 4D length of a quaternion, scaled so that it neither under- nor overflows.
@@ -59,6 +72,34 @@ template <class T>
     return detail::slerp_weights(q0, p, omega, t);
 }
 
+namespace detail {
+// slerp_long (below) with the sines of S.
+template <slerp_sines S, class T>
+XFORM_HD inline quat<T> slerp_long_with(const quat<T>& q0, const quat<T>& q1, T t) noexcept {
+    const quat<T> dq = q1 - q0;
+    quat<T> m = q0 + q1;
+    const T a = quat_length(dq), b = quat_length(m);
+    const T omega = T(2) * atan2_by_atan(a, b);
+    if (!(dot(q0, q1) < T(0))) return slerp_weights<S>(q0, q1, omega, t);  // as slerp; NaN too
+    const quat<T> d = dq / a;  // a > 0: q0 . q1 < 0 rules out q1 == q0
+    m = m - d * dot(m, d);
+    m = m - d * dot(m, d);
+    const T mn = quat_length(m);
+    // m left at the rounding level of the half sum (q0, q1 antipodal as 4-vectors up to their norms'
+    // rounding: q0 + q1 parallel to d) is noise, not a direction: the great circle is not unique
+    // there, as at q1 == -q0 exactly.
+    const bool plane_known = mn > T(16) * limits<T>::epsilon() * b;
+    m = plane_known ? m / mn : quat<T>::from_xyzw(-d.y, d.x, -d.w, d.z);
+    const T phi = (t - T(0.5)) * omega;
+    if constexpr (S == slerp_sines::libm) {
+        return m * std::cos(phi) + d * std::sin(phi);
+    } else {
+        const sin_cos_pair<T> sc = sin_cos(phi);
+        return m * sc.c + d * sc.s;
+    }
+}
+} // namespace detail
+
 /// Spherical linear interpolation from q0 to q1 without the shortest-path flip: the great arc
 /// from q0 to q1 as given, so when q0 . q1 < 0 the rotation turns the long way round (by more
 /// than pi, up to 2 pi). Where q0 . q1 >= 0 it runs the code of `slerp` (the same result, bitwise
@@ -76,22 +117,7 @@ template <class T>
 /// Precondition: unit q0 and q1 (not checked); NaN in gives NaN out.
 template <class T>
 [[nodiscard]] XFORM_HD inline quat<T> slerp_long(const quat<T>& q0, const quat<T>& q1, type_identity_t<T> t) noexcept {
-    const quat<T> dq = q1 - q0;
-    quat<T> m = q0 + q1;
-    const T a = detail::quat_length(dq), b = detail::quat_length(m);
-    const T omega = T(2) * detail::atan2_by_atan(a, b);
-    if (!(dot(q0, q1) < T(0))) return detail::slerp_weights(q0, q1, omega, t);  // as slerp; NaN too
-    const quat<T> d = dq / a;  // a > 0: q0 . q1 < 0 rules out q1 == q0
-    m = m - d * dot(m, d);
-    m = m - d * dot(m, d);
-    const T mn = detail::quat_length(m);
-    // m left at the rounding level of the half sum (q0, q1 antipodal as 4-vectors up to their norms'
-    // rounding: q0 + q1 parallel to d) is noise, not a direction: the great circle is not unique
-    // there, as at q1 == -q0 exactly.
-    const bool plane_known = mn > T(16) * detail::limits<T>::epsilon() * b;
-    m = plane_known ? m / mn : quat<T>::from_xyzw(-d.y, d.x, -d.w, d.z);
-    const T phi = (t - T(0.5)) * omega;
-    return m * std::cos(phi) + d * std::sin(phi);
+    return detail::slerp_long_with<detail::slerp_sines::lanes>(q0, q1, t);
 }
 
 /// Normalized linear interpolation along the shortest path: normalize((1 - t) q0 + t q1'), with

@@ -88,7 +88,8 @@ template <class T>
 /// slerp(slerp(q0, q1, t), slerp(s0, s1, t), 2 t (1 - t)). The signs are aligned first for the short
 /// path, so any sign of each of the four inputs gives the same rotation: q1 is negated when
 /// q0 . q1 < 0, s0 is taken with q0's sign and s1 with the (aligned) q1's; the three slerps then
-/// run along the arcs as aligned, without a further flip (`slerp_long`), so the curve is
+/// run along the arcs as aligned, without a further flip (`slerp_long`, its sines from std::sin:
+/// a chain two slerps deep is latency-bound), so the curve is
 /// continuous in t even where the two inner points are more than pi/2 apart on the sphere.
 /// Returns q0 exactly at t = 0 and the aligned q1 exactly at t = 1. With s_i =
 /// squad_intermediate(q_{i-1}, q_i, q_{i+1}) consecutive segments join with a continuous first
@@ -106,7 +107,10 @@ template <class T>
     const quat<T> p1 = dot(q0, q1) < T(0) ? -q1 : q1;
     const quat<T> a0 = dot(q0, s0) < T(0) ? -s0 : s0;
     const quat<T> a1 = dot(p1, s1) < T(0) ? -s1 : s1;
-    return slerp_long(slerp_long(q0, p1, t), slerp_long(a0, a1, t), T(2) * t * (T(1) - t));
+    // slerp_long's arithmetic with std::sin: a chain two slerps deep is latency-bound (see slerp_sines)
+    constexpr detail::slerp_sines libm = detail::slerp_sines::libm;
+    return detail::slerp_long_with<libm>(detail::slerp_long_with<libm>(q0, p1, t), detail::slerp_long_with<libm>(a0, a1, t),
+                                          T(2) * t * (T(1) - t));
 }
 
 // ---- the C2 rotation spline ----------------------------------------------------------------------

@@ -1,10 +1,12 @@
 // xform: the sine and cosine of one angle (detail::sin_cos), which the scalar functions that need
-// both call instead of std::sin and std::cos: the axis rotations and Euler angles to matrices and
-// quaternions, axis-angle, the exponential maps (rotation vector, quaternion exp, SE(3)), the
-// Euler extraction's middle step and uniform random rotations. Where only a sine is needed (slerp's
-// weights, (t - sin t) / t) std::sin stays: glibc's sinf of one small argument is shorter.
-// So do quaternion pow (with sin_cos in it, GCC stopped inlining pow's arc tangent: 1.25-1.3x
-// slower) and the Euler extraction from a matrix (a latency-bound chain: 1.2x slower with Clang).
+// both call instead of std::sin and std::cos: the axis rotations, axis-angle, the exponential maps
+// (rotation vector, quaternion exp, SE(3)), slerp_long's arc beyond pi/2 and uniform random
+// rotations; and of four angles at once (detail::sin_cos4, detail::sin4: the four lanes of one
+// vector of doubles, each lane sin_cos's bits), which Euler angles to matrices and quaternions (three
+// angles) and slerp's weights (three sines) call. (t - sin t) / t keeps std::sin: glibc's sinf of
+// one small argument is shorter. So do quaternion pow (with sin_cos in it, GCC stopped inlining
+// pow's arc tangent: 1.25-1.3x slower) and the Euler extraction from a matrix (a latency-bound
+// chain: 1.2x slower with Clang).
 //
 // For float, glibc's sinf and cosf (which GCC merges into one sincosf call) are within 0.56 ulp.
 // Here the argument is reduced and both polynomials evaluated in double, inline and without
@@ -78,6 +80,34 @@ inline constexpr float sin_cos_fast_limit = 0x1p20f;
 /// sin_cos<float>'s rare inputs, out of line: |x| > 2^20, infinities and NaN.
 XFORM_HD XFORM_COLD inline sin_cos_pair<float> sin_cos_libm(float x) noexcept { return {std::sin(x), std::cos(x)}; }
 
+#if XFORM_DETAIL_SIN_COS_POLY
+/// The reduction and both polynomials of step 1-3 above on ax = |x| (a double, or a vector of
+/// doubles lane by lane: the same operations in the same order, so the same values): t, whose
+/// low bits are n, and sin r and cos r before their rounding to float.
+template <class D>
+XFORM_HD XFORM_INLINE void sin_cos_reduced(const D& ax, D& t, D& sr, D& cr) noexcept {
+    constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
+    constexpr double shift = 0x1.8p52;  // adding it rounds to an integer; low bits: the integer
+    // pi/2 = c1 + c2 + 3.5e-27; c1 has 31 significant bits
+    constexpr double c1 = 0x1.921fb544p+0, c2 = 0x1.0b4611a626331p-34;
+    // (sin r - r) / r^3 = s0 + s1 z + ... + s4 z^4, (cos r - 1 + z / 2) / z^2 = k0 + ... + k3 z^3,
+    // z = r^2 in [0, (pi/4)^2]
+    constexpr double s0 = -0x1.555555555516bp-3, s1 = 0x1.1111110fd3d39p-7, s2 = -0x1.a019fd9b346d6p-13;
+    constexpr double s3 = 0x1.71d9a9f2f92d5p-19, s4 = -0x1.aa285701d01b8p-26;
+    constexpr double k0 = 0x1.5555555502cf2p-5, k1 = -0x1.6c16bf54e65aep-10, k2 = 0x1.a015c47c8395cp-16;
+    constexpr double k3 = -0x1.25244dcc3a26dp-22;
+    t = ax * two_over_pi + shift;
+    const D n = t - shift;
+    const D r = (ax - n * c1) - n * c2;
+    // Estrin's scheme, grouped for the shortest dependency chain from r
+    const D z = r * r, z2 = z * z;
+    const D ps = ((s0 + s1 * z) + z2 * s2) + z2 * z * (s3 + s4 * z);
+    const D pc = (k0 + k1 * z) + z2 * (k2 + k3 * z);
+    sr = r + r * z * ps;
+    cr = (1.0 - 0.5 * z) + z2 * pc;
+}
+#endif
+
 /// {std::sin(x), std::cos(x)}. float: reduced and evaluated in double without branches, each
 /// rounded once (see the top of this file): 0.500011 ulp measured, 0.5001 asserted, where glibc's sinf
 /// and cosf are 0.56 ulp; |x| > 2^20, infinities and NaN are std's values. double, long double
@@ -86,28 +116,13 @@ template <class T>
 XFORM_HD inline sin_cos_pair<T> sin_cos(T x) noexcept {
 #if XFORM_DETAIL_SIN_COS_POLY
     if constexpr (std::is_same_v<T, float>) {
-        constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
-        constexpr double shift = 0x1.8p52;  // adding it rounds to an integer; low bits: the integer
-        // pi/2 = c1 + c2 + 3.5e-27; c1 has 31 significant bits
-        constexpr double c1 = 0x1.921fb544p+0, c2 = 0x1.0b4611a626331p-34;
-        // (sin r - r) / r^3 = s0 + s1 z + ... + s4 z^4, (cos r - 1 + z / 2) / z^2 = k0 + ... + k3 z^3,
-        // z = r^2 in [0, (pi/4)^2]
-        constexpr double s0 = -0x1.555555555516bp-3, s1 = 0x1.1111110fd3d39p-7, s2 = -0x1.a019fd9b346d6p-13;
-        constexpr double s3 = 0x1.71d9a9f2f92d5p-19, s4 = -0x1.aa285701d01b8p-26;
-        constexpr double k0 = 0x1.5555555502cf2p-5, k1 = -0x1.6c16bf54e65aep-10, k2 = 0x1.a015c47c8395cp-16;
-        constexpr double k3 = -0x1.25244dcc3a26dp-22;
         const double xd = static_cast<double>(x), ax = std::fabs(xd);
         if (!(ax <= static_cast<double>(sin_cos_fast_limit))) return sin_cos_libm(x);  // NaN too
-        const double t = ax * two_over_pi + shift;
+        double t = 0, srd = 0, crd = 0;
+        sin_cos_reduced(ax, t, srd, crd);
         std::uint64_t tb = 0;
         std::memcpy(&tb, &t, sizeof tb);
-        const double n = t - shift;
-        const double r = (ax - n * c1) - n * c2;
-        // Estrin's scheme, grouped for the shortest dependency chain from r
-        const double z = r * r, z2 = z * z;
-        const double ps = ((s0 + s1 * z) + z2 * s2) + z2 * z * (s3 + s4 * z);
-        const double pc = (k0 + k1 * z) + z2 * (k2 + k3 * z);
-        const float sr = static_cast<float>(r + r * z * ps), cr = static_cast<float>((1.0 - 0.5 * z) + z2 * pc);
+        const float sr = static_cast<float>(srd), cr = static_cast<float>(crd);
         // quadrant q = n mod 4: (sin, cos)(|x|) = (sr, cr), (cr, -sr), (-sr, -cr), (-cr, sr); the
         // sine then takes x's sign. Swaps and signs on the float bits: no branch, no FP work.
         const std::uint32_t odd = static_cast<std::uint32_t>(tb & 1u), half = static_cast<std::uint32_t>(tb >> 1) & 1u;
@@ -121,6 +136,109 @@ XFORM_HD inline sin_cos_pair<T> sin_cos(T x) noexcept {
 #else
     return {std::sin(x), std::cos(x)};
 #endif
+}
+
+/// The sines and cosines of four angles: s[i] = sin x_i, c[i] = cos x_i.
+template <class T>
+struct sin_cos_quad {
+    T s[4];
+    T c[4];
+};
+
+/// sin_cos of each of four angles in turn.
+template <class T>
+XFORM_HD inline sin_cos_quad<T> sin_cos4_each(T x0, T x1, T x2, T x3) noexcept {
+    const sin_cos_pair<T> p0 = sin_cos(x0), p1 = sin_cos(x1), p2 = sin_cos(x2), p3 = sin_cos(x3);
+    return {{p0.s, p1.s, p2.s, p3.s}, {p0.c, p1.c, p2.c, p3.c}};
+}
+/// sin_cos4<float>'s rare inputs (a lane beyond 2^20, infinite or NaN), out of line.
+XFORM_HD XFORM_COLD inline sin_cos_quad<float> sin_cos4_rare(float x0, float x1, float x2, float x3) noexcept {
+    return sin_cos4_each(x0, x1, x2, x3);
+}
+
+// Whether sin_cos4<float> evaluates its four lanes in one vector of doubles (the compilers'
+// vector extensions: 256 bits, two 128-bit halves below AVX); else it calls sin_cos four times.
+#if XFORM_DETAIL_SIN_COS_POLY && XFORM_VECTOR_KERNELS
+#define XFORM_DETAIL_SIN_COS4_VECTOR 1
+#else
+#define XFORM_DETAIL_SIN_COS4_VECTOR 0
+#endif
+
+/// The sines and cosines of four angles at once, each lane sin_cos(x_i)'s values: for float, the
+/// four reductions and polynomials in one vector of doubles (where the compiler has vector
+/// extensions; the same operations as sin_cos's, so the same bits; tests/test_sin_cos.cpp), the
+/// quadrant's swap and signs on the doubles' bits before the rounding (which commutes with both).
+/// For about the price of one scalar sin_cos in throughput: Euler angles' three factors and slerp's
+/// three sines take one call. Its latency is one sin_cos's (about 21 ns in a dependent loop, where
+/// glibc's sinf of an angle below pi/4 takes 8.5), so a chain of them loses: squad, two slerps
+/// deep, is 1.1x slower than on glibc's sinf while slerp alone is 1.45x faster. A lane beyond
+/// 2^20, infinite or NaN sends all four to sin_cos (std's values there, out of line). double and
+/// long double: four std::sin and std::cos.
+template <class T>
+XFORM_HD inline sin_cos_quad<T> sin_cos4(T x0, T x1, T x2, T x3) noexcept {
+#if XFORM_DETAIL_SIN_COS4_VECTOR
+    if constexpr (std::is_same_v<T, float>) {
+        using f4 = float __attribute__((vector_size(16)));
+        using d4 = double __attribute__((vector_size(32)));
+        using u4 = std::uint64_t __attribute__((vector_size(32)));
+        using w4 = std::uint32_t __attribute__((vector_size(16)));
+        const f4 xf = {x0, x1, x2, x3};
+        // The fast path's test on the floats' bits: limit - |x| has its sign bit set where |x|
+        // exceeds the limit or is NaN (both below 2^31 as integers), and the four lanes are
+        // tested by one OR of their two halves.
+        w4 xfb;
+        std::memcpy(&xfb, &xf, sizeof xfb);
+        const w4 over = float_bits(sin_cos_fast_limit) - (xfb & 0x7fffffffu);
+        std::uint64_t halves[2];
+        std::memcpy(halves, &over, sizeof halves);
+        if ((halves[0] | halves[1]) & 0x8000000080000000u) return sin_cos4_rare(x0, x1, x2, x3);
+        const d4 xd = __builtin_convertvector(xf, d4);
+        u4 xb;
+        std::memcpy(&xb, &xd, sizeof xb);
+        constexpr std::uint64_t magnitude = ~(std::uint64_t{1} << 63);
+        const u4 axb = xb & magnitude;
+        d4 ax;
+        std::memcpy(&ax, &axb, sizeof ax);
+        d4 t, srd, crd;
+        sin_cos_reduced(ax, t, srd, crd);
+        u4 tb, sb, cb;
+        std::memcpy(&tb, &t, sizeof tb);
+        std::memcpy(&sb, &srd, sizeof sb);
+        std::memcpy(&cb, &crd, sizeof cb);
+        // sin_cos's quadrant step on the doubles' sign bits: negation and the swap commute with
+        // the rounding to float
+        const u4 swap = 0 - (tb & 1);  // all ones for odd n
+        const u4 sign_s = (((tb >> 1) ^ (xb >> 63)) & 1) << 63, sign_c = (((tb >> 1) ^ tb) & 1) << 63;
+        const u4 s_bits = ((cb & swap) | (sb & ~swap)) ^ sign_s, c_bits = ((sb & swap) | (cb & ~swap)) ^ sign_c;
+        d4 sd, cd;
+        std::memcpy(&sd, &s_bits, sizeof sd);
+        std::memcpy(&cd, &c_bits, sizeof cd);
+        const f4 sf = __builtin_convertvector(sd, f4), cf = __builtin_convertvector(cd, f4);
+        return {{sf[0], sf[1], sf[2], sf[3]}, {cf[0], cf[1], cf[2], cf[3]}};
+    } else {
+        return sin_cos4_each(x0, x1, x2, x3);
+    }
+#else
+    return sin_cos4_each(x0, x1, x2, x3);
+#endif
+}
+
+/// The sines of four angles: sin_cos4's (for float the cosines' polynomial, unused, is dropped by
+/// the compiler; the same bits as sin_cos(x_i).s); double and long double: four std::sin.
+template <class T>
+struct sin_quad {
+    T s[4];
+};
+template <class T>
+XFORM_HD inline sin_quad<T> sin4(T x0, T x1, T x2, T x3) noexcept {
+    if constexpr (std::is_same_v<T, float> && XFORM_DETAIL_SIN_COS4_VECTOR) {
+        const sin_cos_quad<T> q = sin_cos4(x0, x1, x2, x3);
+        return {{q.s[0], q.s[1], q.s[2], q.s[3]}};
+    } else if constexpr (std::is_same_v<T, float>) {
+        return {{sin_cos(x0).s, sin_cos(x1).s, sin_cos(x2).s, sin_cos(x3).s}};
+    } else {
+        return {{std::sin(x0), std::sin(x1), std::sin(x2), std::sin(x3)}};
+    }
 }
 
 } // namespace detail
