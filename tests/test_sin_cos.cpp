@@ -15,8 +15,8 @@
 //  - sin_cos4, four angles at once (one vector of doubles where the compiler has vector
 //    extensions): every lane is sin_cos of its angle bit for bit, on random floats of the fast
 //    path, on the floats nearest n pi/2, and with special values (zeros, subnormals, the limit and
-//    beyond, infinities, NaN) in every lane beside ordinary ones; the vector form is selected where
-//    it is documented to be.
+//    beyond, infinities, NaN) in every lane beside ordinary ones; sin4 is sin_cos4's sines; the
+//    vector form is selected where it is documented to be.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -206,7 +206,8 @@ TEST(SinCos4, EveryLaneIsSinCosBitwise) {
         l.check(a, b, c, d);
     }
     // the floats nearest n pi/2 (the smallest reduced arguments), each in a different lane
-    for (long k = 1; k < (1L << 20); k += kLaneMultipleStride) {
+    const long k_max = static_cast<long>(static_cast<ld>(sin_cos_fast_limit) / 1.570796326794896619231321691639751442L);
+    for (long k = 1; k <= k_max; k += kLaneMultipleStride) {  // all on the fast path
         const float x = static_cast<float>(static_cast<ld>(k) * 1.570796326794896619231321691639751442L);
         l.check(x, std::nextafter(x, 0.0f), -std::nextafter(x, 2 * x), static_cast<float>(k % 4));
         l.check(-x, 0.5f, x, std::nextafter(x, 0.0f));
@@ -243,15 +244,36 @@ TEST(SinCos4, SpecialValuesInEveryLane) {
 }
 
 TEST(SinCos4, VectorFormWhereDocumented) {
-#if XFORM_DETAIL_SIN_COS_POLY && XFORM_VECTOR_KERNELS
-    EXPECT_EQ(XFORM_DETAIL_SIN_COS4_VECTOR, 1);
-#else
-    EXPECT_EQ(XFORM_DETAIL_SIN_COS4_VECTOR, 0);
-#endif
 #if (defined(__x86_64__) || defined(__aarch64__)) && !defined(XFORM_NO_SIMD) && !defined(__FAST_MATH__) && \
     (defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 12))
     EXPECT_EQ(XFORM_DETAIL_SIN_COS4_VECTOR, 1) << "x86-64 and aarch64 with GCC 12+ or Clang take the vector form";
 #endif
+}
+
+TEST(SinCos4, Sin4IsSinCosBitwise) {
+    xt::rng r(53);
+    std::uint64_t differing = 0;
+    for (int i = 0; i < 100000; ++i) {
+        float x[4];
+        for (float& v : x) v = static_cast<float>(r.uniform(-50, 50));
+        const xform::detail::sin_quad<float> q = xform::detail::sin4(x[0], x[1], x[2], x[3]);
+        for (int k = 0; k < 4; ++k) differing += bits_of(q.s[k]) != bits_of(sin_cos(x[k]).s);
+    }
+    EXPECT_EQ(differing, 0u);
+    const xform::detail::sin_quad<double> d = xform::detail::sin4(0.3, -2.0, 1e6, 7.25);
+    EXPECT_EQ(d.s[0], std::sin(0.3));
+    EXPECT_EQ(d.s[1], std::sin(-2.0));
+    EXPECT_EQ(d.s[2], std::sin(1e6));
+    EXPECT_EQ(d.s[3], std::sin(7.25));
+}
+
+TEST(SinCos4, LongDoubleIsStd) {
+    const xform::detail::sin_cos_quad<ld> q = xform::detail::sin_cos4(0.3L, -2.0L, 0.0L, 1e6L);
+    const ld x[4] = {0.3L, -2.0L, 0.0L, 1e6L};
+    for (int i = 0; i < 4; ++i) {
+        EXPECT_EQ(q.s[i], std::sin(x[i]));
+        EXPECT_EQ(q.c[i], std::cos(x[i]));
+    }
 }
 
 TEST(SinCos4, DoubleIsStdBitwise) {

@@ -29,6 +29,17 @@ struct shear_factors {
     T xy = 0, xz = 0, yx = 0, yz = 0, zx = 0, zy = 0;
 };
 
+namespace detail {
+/// The rotation about `axis` (0, 1, 2: x, y, z) of the angle whose sine and cosine are s and c:
+/// the matrices of slide 12 (linear::rotation_x, _y, _z; euler_to_mat3's first factor).
+template <class T>
+XFORM_HD XFORM_INLINE mat3<T> axis_rotation(int axis, T s, T c) noexcept {
+    if (axis == 0) return {{1, 0, 0}, {0, c, s}, {0, -s, c}};
+    if (axis == 1) return {{c, 0, -s}, {0, 1, 0}, {s, 0, c}};
+    return {{c, s, 0}, {-s, c, 0}, {0, 0, 1}};
+}
+} // namespace detail
+
 // =============================================================================================
 // 3D linear maps (mat3)
 // =============================================================================================
@@ -75,19 +86,19 @@ template <class T, std::enable_if_t<is_scalar_v<T>, int> = 0>
 template <class A, class T = angle_scalar_t<A>>
 [[nodiscard]] XFORM_HD inline mat3<T> rotation_x(A angle) noexcept {
     const auto [s, c] = detail::sin_cos(static_cast<T>(angle));
-    return {{1, 0, 0}, {0, c, s}, {0, -s, c}};
+    return detail::axis_rotation(0, s, c);
 }
 /// Rotation about y (slide 12): rows [c 0 s; 0 1 0; -s 0 c]. Takes z to x for +90 degrees.
 template <class A, class T = angle_scalar_t<A>>
 [[nodiscard]] XFORM_HD inline mat3<T> rotation_y(A angle) noexcept {
     const auto [s, c] = detail::sin_cos(static_cast<T>(angle));
-    return {{c, 0, -s}, {0, 1, 0}, {s, 0, c}};
+    return detail::axis_rotation(1, s, c);
 }
 /// Rotation about z (slide 12): rows [c -s 0; s c 0; 0 0 1]. Takes x to y for +90 degrees.
 template <class A, class T = angle_scalar_t<A>>
 [[nodiscard]] XFORM_HD inline mat3<T> rotation_z(A angle) noexcept {
     const auto [s, c] = detail::sin_cos(static_cast<T>(angle));
-    return {{c, s, 0}, {-s, c, 0}, {0, 0, 1}};
+    return detail::axis_rotation(2, s, c);
 }
 /// Rotation by `angle` about `unit_axis` (Rodrigues; same as `mat3_from_axis_angle`).
 template <class T>

@@ -646,8 +646,8 @@ XFORM_VECTORIZE inline void exp_mat3_block(const vec3<float>* in, const float* k
 /// beyond that, std::sin and std::cos), and the product of the three axis rotations is multiplied
 /// out per order. Accuracy (tests/test_batch_trig.cpp, all 24 orders, random and edge angles):
 /// entries within 3 eps (absolute; measured 1.5) of the long double rotation and within 3 eps
-/// (measured 2) of the scalar euler_to_mat3, which calls std::sin / std::cos, so the two are not
-/// bitwise equal. Non-finite angles: NaN in exactly the entries where euler_to_mat3 gives NaN
+/// (measured 2) of the scalar euler_to_mat3, whose sine and cosine are detail/sin_cos.hpp's
+/// (0.5 ulp), so the two are not bitwise equal. Non-finite angles: NaN in exactly the entries where euler_to_mat3 gives NaN
 /// (those that depend on that angle), the other elements unaffected. double, and CUDA device
 /// code: the scalar function in a loop. out must not overlap in; n == 0 does nothing.
 template <class T>

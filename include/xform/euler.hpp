@@ -135,14 +135,6 @@ XFORM_HD inline T wrap_pi(T a) noexcept {
     return a;
 }
 
-// The rotation about `axis` of the angle whose sine and cosine are s and c: linear::rotation_x,
-// _y or _z's matrix (slide 12).
-template <class T>
-XFORM_HD XFORM_INLINE mat3<T> axis_rotation(int axis, T s, T c) noexcept {
-    if (axis == 0) return {{1, 0, 0}, {0, c, s}, {0, -s, c}};
-    if (axis == 1) return {{c, 0, -s}, {0, 1, 0}, {s, 0, c}};
-    return {{c, s, 0}, {-s, c, 0}, {0, 0, 1}};
-}
 // The quaternion (s e_axis, c): about `axis`, of the angle whose half has sine s and cosine c.
 template <class T>
 XFORM_HD XFORM_INLINE quat<T> axis_quat(int axis, T s, T c) noexcept {

@@ -151,23 +151,27 @@ XFORM_HD inline sin_cos_quad<T> sin_cos4_each(T x0, T x1, T x2, T x3) noexcept {
     const sin_cos_pair<T> p0 = sin_cos(x0), p1 = sin_cos(x1), p2 = sin_cos(x2), p3 = sin_cos(x3);
     return {{p0.s, p1.s, p2.s, p3.s}, {p0.c, p1.c, p2.c, p3.c}};
 }
-/// sin_cos4<float>'s rare inputs (a lane beyond 2^20, infinite or NaN), out of line.
-XFORM_HD XFORM_COLD inline sin_cos_quad<float> sin_cos4_rare(float x0, float x1, float x2, float x3) noexcept {
-    return sin_cos4_each(x0, x1, x2, x3);
-}
-
 // Whether sin_cos4<float> evaluates its four lanes in one vector of doubles (the compilers'
-// vector extensions: 256 bits, two 128-bit halves below AVX); else it calls sin_cos four times.
+// vector extensions, where XFORM_VECTOR_KERNELS: x86 or NEON with GCC 12+ or Clang; 256 bits, two
+// 128-bit halves below AVX); else it calls sin_cos four times.
 #if XFORM_DETAIL_SIN_COS_POLY && XFORM_VECTOR_KERNELS
 #define XFORM_DETAIL_SIN_COS4_VECTOR 1
 #else
 #define XFORM_DETAIL_SIN_COS4_VECTOR 0
 #endif
 
-/// The sines and cosines of four angles at once, each lane sin_cos(x_i)'s values: for float, the
-/// four reductions and polynomials in one vector of doubles (where the compiler has vector
-/// extensions; the same operations as sin_cos's, so the same bits; tests/test_sin_cos.cpp), the
-/// quadrant's swap and signs on the doubles' bits before the rounding (which commutes with both).
+#if XFORM_DETAIL_SIN_COS4_VECTOR
+/// sin_cos4<float>'s rare inputs (a lane beyond 2^20, infinite or NaN), out of line.
+XFORM_COLD inline sin_cos_quad<float> sin_cos4_rare(float x0, float x1, float x2, float x3) noexcept {
+    return sin_cos4_each(x0, x1, x2, x3);
+}
+#endif
+
+/// The sines and cosines of four angles at once, each lane sin_cos(x_i)'s values: for float
+/// (where XFORM_DETAIL_SIN_COS4_VECTOR), the four reductions and polynomials in one vector of
+/// doubles (the same operations as sin_cos's, so the same bits; tests/test_sin_cos.cpp), the
+/// quadrant's swap and signs on the doubles' bits before the rounding to float (with which they
+/// commute in the default rounding mode, which the reduction assumes too).
 /// For about the price of one scalar sin_cos in throughput: Euler angles' three factors and slerp's
 /// three sines take one call. Its latency is one sin_cos's (about 21 ns in a dependent loop, where
 /// glibc's sinf of an angle below pi/4 takes 8.5), so a chain of them loses: squad, two slerps
@@ -188,7 +192,8 @@ XFORM_HD inline sin_cos_quad<T> sin_cos4(T x0, T x1, T x2, T x3) noexcept {
         // tested by one OR of their two halves.
         w4 xfb;
         std::memcpy(&xfb, &xf, sizeof xfb);
-        const w4 over = float_bits(sin_cos_fast_limit) - (xfb & 0x7fffffffu);
+        const w4 axfb = xfb & 0x7fffffffu;
+        const w4 over = float_bits(sin_cos_fast_limit) - axfb;
         std::uint64_t halves[2];
         std::memcpy(halves, &over, sizeof halves);
         if ((halves[0] | halves[1]) & 0x8000000080000000u) return sin_cos4_rare(x0, x1, x2, x3);
@@ -205,8 +210,10 @@ XFORM_HD inline sin_cos_quad<T> sin_cos4(T x0, T x1, T x2, T x3) noexcept {
         std::memcpy(&tb, &t, sizeof tb);
         std::memcpy(&sb, &srd, sizeof sb);
         std::memcpy(&cb, &crd, sizeof cb);
-        // sin_cos's quadrant step on the doubles' sign bits: negation and the swap commute with
-        // the rounding to float
+        // sin_cos's quadrant step, but on the doubles' bits before their rounding to float: the
+        // swap and negation commute with rounding to nearest (which the reduction's 1.5 * 2^52
+        // assumes anyway), and no narrowing of n's bits to 32-bit lanes is needed (which cost up to
+        // 10%: euler_to_quat 5-10%, slerp 2-3%)
         const u4 swap = 0 - (tb & 1);  // all ones for odd n
         const u4 sign_s = (((tb >> 1) ^ (xb >> 63)) & 1) << 63, sign_c = (((tb >> 1) ^ tb) & 1) << 63;
         const u4 s_bits = ((cb & swap) | (sb & ~swap)) ^ sign_s, c_bits = ((sb & swap) | (cb & ~swap)) ^ sign_c;
@@ -223,19 +230,19 @@ XFORM_HD inline sin_cos_quad<T> sin_cos4(T x0, T x1, T x2, T x3) noexcept {
 #endif
 }
 
-/// The sines of four angles: sin_cos4's (for float the cosines' polynomial, unused, is dropped by
-/// the compiler; the same bits as sin_cos(x_i).s); double and long double: four std::sin.
+/// The sines of four angles: s[i] = sin x_i.
 template <class T>
 struct sin_quad {
     T s[4];
 };
+/// The sines of four angles: for float sin_cos4's (the same bits as sin_cos(x_i).s; the cosines'
+/// last steps, unused, are dropped by the compiler, though not their polynomial, which odd
+/// quadrants' sines take); double and long double: four std::sin.
 template <class T>
 XFORM_HD inline sin_quad<T> sin4(T x0, T x1, T x2, T x3) noexcept {
-    if constexpr (std::is_same_v<T, float> && XFORM_DETAIL_SIN_COS4_VECTOR) {
+    if constexpr (std::is_same_v<T, float>) {
         const sin_cos_quad<T> q = sin_cos4(x0, x1, x2, x3);
         return {{q.s[0], q.s[1], q.s[2], q.s[3]}};
-    } else if constexpr (std::is_same_v<T, float>) {
-        return {{sin_cos(x0).s, sin_cos(x1).s, sin_cos(x2).s, sin_cos(x3).s}};
     } else {
         return {{std::sin(x0), std::sin(x1), std::sin(x2), std::sin(x3)}};
     }
