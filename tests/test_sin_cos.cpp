@@ -13,7 +13,8 @@
 //    (so an infinity gives NaN);
 //  - double and long double are std::sin and std::cos themselves, bit for bit;
 //  - sin_cos4, four angles at once (one vector of doubles where the compiler has vector
-//    extensions): every lane is sin_cos of its angle bit for bit, on random floats of the fast
+//    extensions): every lane is sin_cos of its angle bit for bit (and uniform angles' lanes within
+//    0.5001 ulp of sinl / cosl directly), on random floats of the fast
 //    path, on the floats nearest n pi/2, and with special values (zeros, subnormals, the limit and
 //    beyond, infinities, NaN) in every lane beside ordinary ones; sin4 is sin_cos4's sines; the
 //    vector form is selected where it is documented to be.
@@ -199,12 +200,22 @@ TEST(SinCos4, EveryLaneIsSinCosBitwise) {
         }
         l.check(x[0], x[1], x[2], x[3]);
     }
-    // uniform angles of a few turns, the common case
+    // uniform angles of a few turns, the common case; these lanes also against the long double
+    // reference directly (sinl / cosl), within sin_cos's bound
+    ld worst = 0;
     for (int i = 0; i < n; ++i) {
         const float a = static_cast<float>(r.uniform(-20, 20)), b = static_cast<float>(r.uniform(-20, 20));
         const float c = static_cast<float>(r.uniform(-20, 20)), d = static_cast<float>(r.uniform(-20, 20));
         l.check(a, b, c, d);
+        const float x[4] = {a, b, c, d};
+        const xform::detail::sin_cos_quad<float> q = xform::detail::sin_cos4(a, b, c, d);
+        for (int k = 0; k < 4; ++k) {
+            ld rs = 0, rc = 0;
+            xt::trig::reference(x[k], rs, rc);
+            worst = std::max({worst, xt::trig::ulp_error(q.s[k], rs), xt::trig::ulp_error(q.c[k], rc)});
+        }
     }
+    EXPECT_LE(worst, kUlp) << "sin_cos4 against sinl / cosl";
     // the floats nearest n pi/2 (the smallest reduced arguments), each in a different lane
     const long k_max = static_cast<long>(static_cast<ld>(sin_cos_fast_limit) / 1.570796326794896619231321691639751442L);
     for (long k = 1; k <= k_max; k += kLaneMultipleStride) {  // all on the fast path
@@ -213,8 +224,8 @@ TEST(SinCos4, EveryLaneIsSinCosBitwise) {
         l.check(-x, 0.5f, x, std::nextafter(x, 0.0f));
     }
     EXPECT_EQ(l.differing, 0u) << "of " << l.lanes << " lanes";
-    std::printf("[measured] sin_cos4: %llu of %llu lanes differ from sin_cos (vector form: %d)\n",
-                static_cast<unsigned long long>(l.differing), static_cast<unsigned long long>(l.lanes), XFORM_DETAIL_SIN_COS4_VECTOR);
+    std::printf("[measured] sin_cos4: %llu of %llu lanes differ from sin_cos (vector form: %d); uniform lanes within %.6Lf ulp of sinl / cosl\n",
+                static_cast<unsigned long long>(l.differing), static_cast<unsigned long long>(l.lanes), XFORM_DETAIL_SIN_COS4_VECTOR, worst);
 }
 
 TEST(SinCos4, SpecialValuesInEveryLane) {
