@@ -1,12 +1,17 @@
 // The rotation core (include/xform/rotation.hpp): behaviour, edges, the lecture's derivations,
 // and the comparisons with GLM. Accuracy sweeps per regime are in test_rotation_accuracy.cpp.
+#include <cmath>
 #include <complex>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtx/matrix_interpolation.hpp>
 #include <glm/gtx/vector_angle.hpp>
+#include <xform/quat_exp.hpp>
 
+#include "core_support.hpp"
 #include "rotation_reference.hpp"
 #include "xform_test.hpp"
 
@@ -564,4 +569,143 @@ TYPED_TEST(Rotation, GlmDefectAngleUsesAcosAndLosesSmallAnglesInAxis) {
     EXPECT_TRUE(xform::approx_equal(xform::axis(q), xform::normalize(xform::vec3<T>(1, 1, 0)), 4));
 }
 
+// ---- float exponential maps for |r| <= 6.32: one rounding from double ---------------------------
+// quat_from_rotation_vector and mat3_from_rotation_vector (and quat exp) evaluate float inputs
+// with |r|^2 <= 40 in double (detail::half_angle_of_square, sin_cos.hpp) and round each
+// component once. The claim tested: every component is within half a float ulp of the long
+// double exponential of the float input, plus a slack that the polynomials' errors bound
+// (sin(theta/2)/theta within 7e-16 plus about 5e-16 of evaluation, cos(theta/2) within 2.3e-16
+// plus about 1e-15): 2e-15 |r_i| for the quaternion's vector part and 2e-15 for w; for a matrix
+// entry, whose coefficients A = 2 c k and B = 2 k^2 are then within 4e-15 and 2.4e-15, 5e-15
+// times the magnitudes of its terms (|r_k| and |r_i r_j| off the diagonal, r_j^2 + r_k^2 on it)
+// plus 2e-16 for the roundings of 1 - B (...). A one-ulp error anywhere fails, and so does a
+// polynomial off by 1e-13.
+
+using xt::exp_lquat, xt::lmat3, xt::lquat, xt::lvec3, xt::to_lmat3;
+
+// The float spacing at |ref|: 2^(e - 24) for |ref| in [2^(e-1), 2^e), at least 2^-149.
+ld float_ulp(ld ref) {
+    int e = 0;
+    static_cast<void>(std::frexp(ref, &e));
+    return std::ldexp(1.0L, e - 24 < -149 ? -149 : e - 24);
+}
+// How far got is from ref beyond the slack, in ulps of ref: at most 0.5 when got is a value
+// within `slack` of ref rounded once to float.
+ld rounded_once_error(float got, ld ref, ld slack) {
+    if (std::isnan(got)) return 1e30L;
+    return (std::fabs(static_cast<ld>(got) - ref) - slack) / float_ulp(ref);
+}
+// |r|^2 as the functions form it: the float components in double, ((x^2 + y^2) + z^2).
+double square_in_double(const xform::vec3f& r) {
+    const double x = static_cast<double>(r.x), y = static_cast<double>(r.y), z = static_cast<double>(r.z);
+    return (x * x + y * y) + z * z;
+}
+// Random directions times angles in [0, sqrt(40)]: uniform; 10^-k down to 1e-44 (subnormal
+// components); pi (1 +- 2^-k) and 2 pi (1 +- 2^-k), and the floats nearest them; sqrt(40)
+// (1 - 2^-k) and sqrt(40). Only those whose |r|^2 (formed in double) is at most 40 are kept:
+// the polynomial path's domain.
+std::vector<xform::vec3f> small_rotation_vectors(xt::rng& r) {
+    std::vector<ld> angles;
+    const ld top = std::sqrt(40.0L);
+    for (int i = 0; i < 20000; ++i) angles.push_back(r.uniform(0, top));
+    for (int k = 1; k <= 44; ++k) angles.push_back(std::pow(10.0L, -k));
+    for (int k = 1; k <= 60; ++k) {
+        angles.push_back(xt::rng::pi() * (1 + std::ldexp(1.0L, -k)));
+        angles.push_back(xt::rng::pi() * (1 - std::ldexp(1.0L, -k)));
+        angles.push_back(2 * xt::rng::pi() * (1 + std::ldexp(1.0L, -k)));
+        angles.push_back(2 * xt::rng::pi() * (1 - std::ldexp(1.0L, -k)));
+        angles.push_back(top * (1 - std::ldexp(1.0L, -k)));
+    }
+    angles.push_back(static_cast<ld>(static_cast<float>(xt::rng::pi())));
+    angles.push_back(static_cast<ld>(static_cast<float>(2 * xt::rng::pi())));
+    angles.push_back(top);
+    std::vector<xform::vec3f> out;
+    for (const ld a : angles)
+        for (int j = 0; j < 6; ++j) {
+            const lvec3 axis = j < 3 ? r.unit_vector() : lvec3{j == 3 ? 1.0L : 0.0L, j == 4 ? 1.0L : 0.0L, j == 5 ? 1.0L : 0.0L};
+            const xform::vec3f v = xt::from_ld<float>(axis * a);
+            if (square_in_double(v) <= 40.0) out.push_back(v);
+        }
+    return out;
+}
+
+TEST(RotationExpFloat, QuatAndMatrixAreTheExactExponentialRoundedOnceUpToTwoPi) {
+    SCOPED_TRACE(xt::seed_trace());
+    xt::rng rng(41);
+    const std::vector<xform::vec3f> inputs = small_rotation_vectors(rng);
+    ASSERT_GT(inputs.size(), 120000u);
+    std::size_t near_two_pi = 0;
+    for (const xform::vec3f& v : inputs)
+        if (std::fabs(std::sqrt(static_cast<ld>(square_in_double(v))) - 2 * xt::rng::pi()) < 1e-3L) ++near_two_pi;
+    EXPECT_GT(near_two_pi, 200u);  // the top of the domain is sampled
+    xt::worst_case wq, wm;
+    for (const xform::vec3f& r : inputs) {
+        const lvec3 rl = xt::to_ld(r);
+        const lquat ref = exp_lquat(rl);
+        const xform::quat<float> q = xform::quat_from_rotation_vector(r);
+        const ld rc[3] = {rl.x, rl.y, rl.z};
+        const float qc[4] = {q.x, q.y, q.z, q.w};
+        const ld refc[4] = {ref.x, ref.y, ref.z, ref.w};
+        for (int i = 0; i < 4; ++i)
+            wq.add(rounded_once_error(qc[i], refc[i], i < 3 ? 2e-15L * std::fabs(rc[i]) : 2e-15L), [&] { return xt::str(r); });
+        const xform::mat3<float> m = xform::mat3_from_rotation_vector(r);
+        const lmat3 refm = to_lmat3(ref);
+        for (int c = 0; c < 3; ++c)
+            for (int w = 0; w < 3; ++w) {
+                const int k = 3 - c - w;  // the third index, for an off-diagonal entry
+                const ld terms = c == w ? rc[(c + 1) % 3] * rc[(c + 1) % 3] + rc[(c + 2) % 3] * rc[(c + 2) % 3]
+                                        : std::fabs(rc[c] * rc[w]) + std::fabs(rc[k]);
+                wm.add(rounded_once_error(m[c][w], refm.c[c][w], 5e-15L * terms + 2e-16L), [&] { return xt::str(r); });
+            }
+    }
+    xt::record_measured("quat_from_rotation_vector<float>, |r|^2 <= 40: ulps beyond the polynomial slack (" + wq.where + ")", wq.err);
+    xt::record_measured("mat3_from_rotation_vector<float>, |r|^2 <= 40: ulps beyond the polynomial slack (" + wm.where + ")", wm.err);
+    EXPECT_LE(wq.err, 0.5L) << wq.where;
+    EXPECT_LE(wm.err, 0.5L) << wm.where;
+}
+
+TEST(RotationExpFloat, ZeroTinyAndSubnormalVectorsAreHalvedExactly) {
+    // u = 0 gives sin(theta/2)/theta = 1/2 and cos = 1 exactly, and a tiny u changes neither:
+    // (r/2, 1) with r/2 rounded once (exact where r/2 is a float).
+    for (const float x : {1e-20f, -3e-30f, 1e-38f, 0x1p-148f, -0x1p-149f, 0.0f, -0.0f}) {
+        const xform::vec3f r(x, -x, x * 0.5f);
+        const xform::quat<float> q = xform::quat_from_rotation_vector(r);
+        EXPECT_EQ(q.x, static_cast<float>(static_cast<double>(x) * 0.5)) << x;
+        EXPECT_EQ(q.y, static_cast<float>(static_cast<double>(-x) * 0.5)) << x;
+        EXPECT_EQ(q.w, 1.0f) << x;
+        EXPECT_EQ(std::signbit(q.x), std::signbit(x)) << x;
+        const xform::mat3<float> m = xform::mat3_from_rotation_vector(r);
+        EXPECT_EQ(m[0][0], 1.0f) << x;
+        EXPECT_EQ(m[0][1], r.z) << x;   // b xy + A z, A = 1 and b xy = 0 or below z's rounding
+        EXPECT_EQ(m[1][0], -r.z) << x;  // b xy - A z
+        EXPECT_EQ(m[0][2], x) << x;     // b xz - A y
+    }
+}
+
+TEST(RotationExpFloat, QuatExpWithARealPartIsTheExactExponentialWithinOneAndAHalfUlp) {
+    // exp((v, w)), 4 |v|^2 <= 40: E = std::exp(w) in float (glibc: within 0.502 ulp, so a relative
+    // 1.004 x 2^-24), times the double coefficients, rounded once. A relative 1.004 x 2^-24 of a
+    // component is at most 1.004 ulps at its magnitude, the rounding adds 0.5: 1.504 ulp, beyond
+    // the polynomial's slack (5e-15 |v_i| E for the vector part, 3e-15 E for w: the slack of 2v, times E).
+    SCOPED_TRACE(xt::seed_trace());
+    xt::rng rng(42);
+    xt::worst_case w;
+    for (int i = 0; i < 50000; ++i) {
+        const xform::vec3f v = xt::from_ld<float>(rng.unit_vector() * rng.uniform(0, std::sqrt(10.0L)));
+        const float re = static_cast<float>(rng.uniform(-4, 4));
+        if (square_in_double(v * 2.0f) > 40.0) continue;
+        const xform::quat<float> e = xform::exp(xform::quat<float>(v, re));
+        const lvec3 vl = xt::to_ld(v);
+        const ld a = length(vl), ew = std::exp(static_cast<ld>(re));
+        const ld s = a == 0 ? 1 : std::sin(a) / a;
+        const ld ref[4] = {ew * s * vl.x, ew * s * vl.y, ew * s * vl.z, ew * std::cos(a)};
+        const ld slack[4] = {5e-15L * ew * std::fabs(vl.x), 5e-15L * ew * std::fabs(vl.y), 5e-15L * ew * std::fabs(vl.z),
+                             3e-15L * ew};
+        const float got[4] = {e.x, e.y, e.z, e.w};
+        for (int j = 0; j < 4; ++j)
+            w.add(rounded_once_error(got[j], ref[j], slack[j]), [&] { return xt::str(v) + " w " + xt::str(re); });
+    }
+    xt::record_measured("quat exp<float>, |v| <= 3.16, w in [-4, 4]: ulps beyond the polynomial slack (" + w.where + ")", w.err);
+    EXPECT_LE(w.err, 1.504L) << w.where;
+}
 } // namespace

@@ -31,14 +31,14 @@
 //  - The matrix or quaternion argument (m, q, the single a) is read once, before the loop, into
 //    locals: out must not overlap it either (out may alias nothing but its own input exactly).
 //  - No allocation, no exceptions, no preconditions checked: every function is noexcept.
-//  - Except the trigonometric kernels (float): euler_to_mat3s, euler_to_quats,
-//    quats_from_rotation_vectors and mat3s_from_rotation_vectors compute their sines and cosines
-//    with a vectorized polynomial (detail/sincos.hpp, at most 1.56 ulp) instead of std::sin and
-//    std::cos, rotation_vectors its arc tangent (detail/atan2.hpp, at most 1.71 ulp) instead of
-//    the scalar functions' atan2, and slerps both, so they agree with euler_to_mat3,
-//    euler_to_quat, quat_from_rotation_vector, mat3_from_rotation_vector, rotation_vector and
-//    slerp within a few eps (stated at each), not bitwise; their double overloads are the scalar
-//    functions in a loop. Their out must not overlap in, except slerps' (out == q0 or out == q1
+//  - Except the trigonometric kernels (float): euler_to_mat3s and euler_to_quats compute their
+//    sines and cosines with a vectorized polynomial (detail/sincos.hpp, at most 1.56 ulp) instead
+//    of the scalar functions' sin_cos, rotation_vectors its arc tangent (detail/atan2.hpp, at
+//    most 1.71 ulp) instead of the scalar functions' atan2, and slerps both, so they agree with
+//    euler_to_mat3, euler_to_quat, rotation_vector and slerp within a few eps (stated at each),
+//    not bitwise; their double overloads are the scalar functions in a loop.
+//    quats_from_rotation_vectors and mat3s_from_rotation_vectors vectorize the scalar
+//    functions' own polynomial path (rotation.hpp), so they give the scalar results. Their out must not overlap in, except slerps' (out == q0 or out == q1
 //    allowed).
 //
 // C++20: each function has a std::span overload (declared where the library has std::span,
@@ -592,51 +592,40 @@ XFORM_VECTORIZE inline void euler_gather(const euler_angles<float>* in, float* b
     }
 }
 
-// theta = |r| and (sin(theta/2)/theta, cos(theta/2)) for a block of rotation vectors, as
-// exp_coefficients(length(r)) (rotation.hpp) but with sincos_inplace: k[t], c[t]. True when some
-// r has a squared norm that under- or overflows (tiny, huge, infinite or NaN): the caller then
-// recomputes those elements with the scalar function (which treats |r| > 2^63 differently).
-XFORM_VECTORIZE inline bool rotvec_coefficients(const vec3<float>* in, float* k, float* c, std::size_t n) noexcept {
-    float theta[batch_trig_block], s[batch_trig_block];
+// One block of the float exponential maps: the scalar functions' polynomial path (rotation.hpp:
+// exp_coefficients_of_square, then exp_quat_of or exp_mat3_of), the same double operations in the
+// same order, vectorized across the block. True when some element's |r|^2 is beyond that path's
+// domain, or NaN: the caller recomputes those elements with the scalar function.
+XFORM_VECTORIZE inline bool exp_quat_block(const vec3<float>* in, quat<float>* out, std::size_t n) noexcept {
     std::uint32_t rare = 0;
     for (std::size_t t = 0; t < n; ++t) {
-        const float x = in[t].x, y = in[t].y, z = in[t].z;
-        const float d = x * x + y * y + z * z;  // dot's order
-        const bool safe = sq_norm_safe(d);
-        rare |= static_cast<std::uint32_t>(!safe);
-        theta[t] = std::sqrt(d);
+        const exp_coefficients_d e = exp_coefficients_of_square(in[t]);
+        rare |= static_cast<std::uint32_t>(!(e.u <= half_angle_of_square_limit));
+        out[t] = exp_quat_of(e);
     }
-    if (rare != 0)  // tiny, huge, infinite or NaN vectors: length's rescaled path
-        for (std::size_t t = 0; t < n; ++t) theta[t] = length(in[t]);
-    for (std::size_t t = 0; t < n; ++t) s[t] = theta[t] * 0.5f;  // h, then sin h
-    for (std::size_t t = 0; t < n; ++t) k[t] = s[t] == 0.0f ? 0.5f : 0.0f;  // h == 0: the limit 1/2
-    sincos_inplace(s, c, n);
-    for (std::size_t t = 0; t < n; ++t) k[t] = k[t] != 0.0f ? k[t] : s[t] / theta[t];
     return rare != 0;
 }
-// One block of mat3s_from_rotation_vectors: q = (k r, c), its matrix divided by |q|^2 in
-// mat3_from_quat_scaled's order (rotation.hpp), the quaternions first into local streams so
-// that both loops vectorize.
-XFORM_VECTORIZE inline void exp_mat3_block(const vec3<float>* in, const float* k, const float* c, mat3<float>* out,
-                                           std::size_t n) noexcept {
-    float qx[batch_trig_block], qy[batch_trig_block], qz[batch_trig_block], qs[batch_trig_block];
+XFORM_VECTORIZE inline bool exp_mat3_poly_block(const vec3<float>* in, mat3<float>* out, std::size_t n) noexcept {
+    // Two loops, so that both vectorize (one would be unprofitable to GCC's cost model): the
+    // coefficients into local streams, then the matrices. Each entry's expression is
+    // exp_mat3_of's, whole within one loop, so it contracts into multiply-adds as there.
+    double k[batch_trig_block], c[batch_trig_block];
+    std::uint32_t rare = 0;
     for (std::size_t t = 0; t < n; ++t) {
-        const float x = in[t].x * k[t], y = in[t].y * k[t], z = in[t].z * k[t], w = c[t];
-        qx[t] = x;
-        qy[t] = y;
-        qz[t] = z;
-        qs[t] = 1.0f / (((x * x + y * y) + z * z) + w * w);  // 1 / dot(q, q)
+        const exp_coefficients_d e = exp_coefficients_of_square(in[t]);
+        rare |= static_cast<std::uint32_t>(!(e.u <= half_angle_of_square_limit));
+        k[t] = e.h.k;
+        c[t] = e.h.c;
     }
     for (std::size_t t = 0; t < n; ++t) {
-        const float x = qx[t], y = qy[t], z = qz[t], w = c[t], s = qs[t];
-        const float xx = x * x, yy = y * y, zz = z * z, ww = w * w;
-        const float xy = x * y, xz = x * z, yz = y * z;
-        const float wx = w * x, wy = w * y, wz = w * z;
-        const float s2 = s + s;
-        out[t] = mat3<float>(vec3<float>(((ww + xx) - (yy + zz)) * s, (xy + wz) * s2, (xz - wy) * s2),
-                             vec3<float>((xy - wz) * s2, ((ww + yy) - (xx + zz)) * s, (yz + wx) * s2),
-                             vec3<float>((xz + wy) * s2, (yz - wx) * s2, ((ww + zz) - (xx + yy)) * s));
+        exp_coefficients_d e{};
+        e.x = static_cast<double>(in[t].x);
+        e.y = static_cast<double>(in[t].y);
+        e.z = static_cast<double>(in[t].z);
+        e.h = {k[t], c[t]};
+        out[t] = exp_mat3_of(e);
     }
+    return rare != 0;
 }
 } // namespace detail
 
@@ -703,58 +692,48 @@ XFORM_HD inline void euler_to_quats(euler_order order, const euler_angles<T>* in
 }
 
 /// out[i] = quat_from_rotation_vector(in[i]) for i < n (rotation.hpp, the exponential map):
-/// (sin(theta/2)/theta r, cos(theta/2)), theta = |r| by the same scaled norm, r == 0 and
-/// denormal r giving (r/2, 1). float: the half angles' sines and cosines by the vectorized kernel
-/// (see euler_to_mat3s). Accuracy (tests/test_batch_trig.cpp): components within 2 eps (measured
-/// 1.1) of the long double exponential for |r| <= pi, within 2 eps (measured 1) of the scalar
-/// function for any r (theta beyond 8192 rad through std::sin); an r whose squared norm under- or
-/// overflows (|r| below about 1e-19 or above about 1e19, infinity, NaN) is computed by the scalar
-/// function itself, so NaN or infinite r gives NaN in every component, as there. double, and CUDA device code: the scalar function
-/// in a loop. out must not overlap in; n == 0 does nothing.
+/// (sin(theta/2)/theta r, cos(theta/2)), theta = |r|. float (where the scalar function has its
+/// polynomial path): that path, from |r|^2 in double, vectorized across elements, so each result
+/// is the scalar function's (tests/test_batch_trig.cpp: bitwise, or within 2 eps where a compiler
+/// contracts the two differently; each component within half an ulp plus 2e-15 |r_i| of the
+/// exact exponential); an element beyond |r| = 6.32, or NaN, is computed by the scalar function
+/// itself. double, CUDA device code and -ffast-math builds: the scalar function in a loop. out
+/// must not overlap in; n == 0 does nothing.
 template <class T>
 XFORM_VECTORIZE XFORM_HD inline void quats_from_rotation_vectors(const vec3<T>* in, quat<T>* out, std::size_t n) noexcept {
-#if !defined(__CUDA_ARCH__)
-    if constexpr (std::is_same_v<T, float>) {
+    if constexpr (detail::exp_by_polynomial<T>) {
         constexpr std::size_t B = detail::batch_trig_block;
         for (std::size_t i = 0; i < n; i += B) {
             const std::size_t m = n - i < B ? n - i : B;
-            float k[B], c[B];
-            const bool rare = detail::rotvec_coefficients(in + i, k, c, m);
-            for (std::size_t t = 0; t < m; ++t) out[i + t] = quat<float>(in[i + t] * k[t], c[t]);
-            if (rare)
+            if (detail::exp_quat_block(in + i, out + i, m))
                 for (std::size_t t = 0; t < m; ++t)
-                    if (!detail::sq_norm_safe(dot(in[i + t], in[i + t]))) out[i + t] = quat_from_rotation_vector(in[i + t]);
+                    if (!(detail::exp_coefficients_of_square(in[i + t]).u <= detail::half_angle_of_square_limit))
+                        out[i + t] = quat_from_rotation_vector(in[i + t]);
         }
         return;
     }
-#endif
     for (std::size_t i = 0; i < n; ++i) out[i] = quat_from_rotation_vector(in[i]);
 }
 
-/// out[i] = mat3_from_rotation_vector(in[i]) for i < n (rotation.hpp): the half-angle
-/// quaternion of quats_from_rotation_vectors, its matrix divided by its squared norm. Accuracy
-/// (tests/test_batch_trig.cpp): entries within 3 eps (measured 1.9) of the long double rotation
-/// for |r| <= pi and within 3 eps (measured 2) of the scalar function; same edges (r == 0 gives
-/// the identity, NaN gives NaN; tiny, huge and non-finite r by the scalar function itself, as in
-/// quats_from_rotation_vectors). double, and CUDA device code: the scalar function in a loop. out
-/// must not overlap in; n == 0 does nothing.
+/// out[i] = mat3_from_rotation_vector(in[i]) for i < n (rotation.hpp): Rodrigues' matrix. float:
+/// the scalar function's polynomial path vectorized across elements, as in
+/// quats_from_rotation_vectors (each entry the scalar function's, within half an ulp plus 5e-15
+/// times its terms' magnitudes of the exact rotation); beyond |r| = 6.32, or NaN, the scalar
+/// function itself. double, CUDA device code and -ffast-math builds: the scalar function in a
+/// loop. out must not overlap in; n == 0 does nothing.
 template <class T>
 XFORM_VECTORIZE XFORM_HD inline void mat3s_from_rotation_vectors(const vec3<T>* in, mat3<T>* out, std::size_t n) noexcept {
-#if !defined(__CUDA_ARCH__)
-    if constexpr (std::is_same_v<T, float>) {
+    if constexpr (detail::exp_by_polynomial<T>) {
         constexpr std::size_t B = detail::batch_trig_block;
         for (std::size_t i = 0; i < n; i += B) {
             const std::size_t m = n - i < B ? n - i : B;
-            float k[B], c[B];
-            const bool rare = detail::rotvec_coefficients(in + i, k, c, m);
-            detail::exp_mat3_block(in + i, k, c, out + i, m);
-            if (rare)
+            if (detail::exp_mat3_poly_block(in + i, out + i, m))
                 for (std::size_t t = 0; t < m; ++t)
-                    if (!detail::sq_norm_safe(dot(in[i + t], in[i + t]))) out[i + t] = mat3_from_rotation_vector(in[i + t]);
+                    if (!(detail::exp_coefficients_of_square(in[i + t]).u <= detail::half_angle_of_square_limit))
+                        out[i + t] = mat3_from_rotation_vector(in[i + t]);
         }
         return;
     }
-#endif
     for (std::size_t i = 0; i < n; ++i) out[i] = mat3_from_rotation_vector(in[i]);
 }
 

@@ -31,18 +31,49 @@
 
 XFORM_NAMESPACE_BEGIN
 
-/// The quaternion exponential e^q = e^w (sin(a)/a v, cos a), a = |v| (scaled norm): uses w (a
-/// real quaternion (0, w) gives (0, e^w)); tiny and denormal v give e^w (v, 1), never a zero
-/// quaternion. exp(log(q)) == q within a few eps for q != 0. Overflows to inf (and inf * 0 to NaN
-/// in a component) for w beyond about 88 (float) / 709 (double); NaN gives NaN.
+namespace detail {
+// e^q by a = |v| and its sine and cosine (sin_cos): every T and every q. For float it serves
+// |v| beyond the polynomial's domain, out of line, so that the polynomial path is inlined.
 template <class T>
-[[nodiscard]] XFORM_HD inline quat<T> exp(const quat<T>& q) noexcept {
+XFORM_HD inline quat<T> quat_exp_by_angle(const quat<T>& q) noexcept {
     const vec3<T> v = q.vec();
     const T a = length(v);
     const auto [sn, cs] = detail::sin_cos(a);
-    const T s = a > T(0) ? sn / a : T(1);           // sin(a)/a, 1 at a == 0 (a NaN v stays NaN)
+    const T s = a > T(0) ? sn / a : T(1);  // sin(a)/a, 1 at a == 0 (a NaN v stays NaN)
     const T e = std::exp(q.w);
     return quat<T>(v * (e * s), e * cs);
+}
+template <class T>
+XFORM_HD XFORM_COLD quat<T> quat_exp_of_large(const quat<T>& q) noexcept {
+    return quat_exp_by_angle(q);
+}
+} // namespace detail
+
+/// The quaternion exponential e^q = e^w (sin(a)/a v, cos a), a = |v|: uses w (a real quaternion
+/// (0, w) gives (0, e^w)); tiny and denormal v give e^w (v, 1), never a zero quaternion.
+/// exp(log(q)) == q within a few eps for q != 0. Overflows to inf (and inf * 0 to NaN in a
+/// component) for w beyond about 88 (float) / 709 (double); NaN gives NaN.
+/// - float with |v| <= 3.16 (pi included; host code): sin(a)/a and cos a from 4 |v|^2 in double
+///   (detail::half_angle_of_square, as `quat_from_rotation_vector(2 v)`, so exp((phi/2, 0)) is
+///   that function's result bit for bit), times e^w (std::exp of the float w), each component
+///   rounded once: within 1.504 ulp of the exact e^q of the float input, beyond 2.5e-15 |v_i| e^w
+///   (3e-15 e^w for w).
+/// - Otherwise a from a scaled norm and its sine and cosine.
+template <class T>
+[[nodiscard]] XFORM_HD inline quat<T> exp(const quat<T>& q) noexcept {
+    if constexpr (detail::exp_by_polynomial<T>) {
+        // 2v in double (exact), its square as quat_from_rotation_vector forms it
+        const double x = 2.0 * static_cast<double>(q.x), y = 2.0 * static_cast<double>(q.y);
+        const double z = 2.0 * static_cast<double>(q.z);
+        const double u = (x * x + y * y) + z * z;
+        if (!(u <= detail::half_angle_of_square_limit)) return detail::quat_exp_of_large(q);
+        const detail::half_angle_d h = detail::half_angle_of_square(u);
+        const double e = static_cast<double>(std::exp(q.w)), ek = e * h.k;
+        return quat<T>(vec3<T>(static_cast<T>(x * ek), static_cast<T>(y * ek), static_cast<T>(z * ek)),
+                       static_cast<T>(e * h.c));
+    } else {
+        return detail::quat_exp_by_angle(q);
+    }
 }
 
 /// The principal quaternion logarithm (atan2(a, w)/a v, ln|q|), a = |v|, |q| from a scaled norm:

@@ -2,9 +2,10 @@
 // vectors (Rodrigues) and its log, rotation-matrix analysis, hat and vee.
 //
 // Accuracy (worst case over every regime, in eps of T, measured against long double; see
-// docs/accuracy.md): exp to quat 4 and |1 - |q|| 2; exp to matrix entries 8, orthogonality 12;
-// log 8 (rotation) and 6 (angle) for every angle in [0, pi], exactly pi included; matrix to
-// quat 3; quat to matrix 4 for |q| = 1 +- 1e-3.
+// docs/accuracy.md): exp to quat 4 and |1 - |q|| 2; exp to matrix entries 8, orthogonality 12
+// (float up to |r| = 6.32: each component the exact exponential rounded once, see
+// quat_from_rotation_vector); log 8 (rotation) and 6 (angle) for every angle in [0, pi], exactly
+// pi included; matrix to quat 3; quat to matrix 4 for |q| = 1 +- 1e-3.
 //
 // A rotation vector r is axis times angle: theta = |r|, r_hat = r / theta.
 #ifndef XFORM_ROTATION_HPP
@@ -12,6 +13,7 @@
 
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "detail/atan2.hpp"
 #include "detail/sin_cos.hpp"
@@ -324,27 +326,62 @@ XFORM_HD XFORM_COLD quat<T> quat_from_huge_rotation_vector(const vec3<T>& r, T t
     const sin_cos_pair<T> sc = sin_cos(h);  // theta == inf: NaN
     return quat<T>((r / theta) * sc.s, sc.c);
 }
+
+// The float exponential map for theta = |r| <= 6.32 (where detail::exp_by_polynomial<T>): r
+// and u = |r|^2 in double (each float square exact, the two sums rounded), the half-angle sine and
+// cosine as polynomials in u (detail::half_angle_of_square, sin_cos.hpp), and every float
+// component rounded once from its double value: within half an ulp plus 2e-15 |r_i| of the
+// exact exponential of the float input. No square root, division or argument reduction. (The path
+// for larger angles, and for double, rounds theta, the sine, the quotient and the products
+// one after another.)
+struct exp_coefficients_d {
+    double x, y, z;  // r in double
+    double u;        // |r|^2: beyond half_angle_of_square_limit, or NaN, outside this path's domain
+    half_angle_d h;  // sin(theta/2) / theta and cos(theta/2), where u is in the domain
+};
+XFORM_HD XFORM_INLINE exp_coefficients_d exp_coefficients_of_square(const vec3<float>& r) noexcept {
+    exp_coefficients_d e{};
+    e.x = static_cast<double>(r.x);
+    e.y = static_cast<double>(r.y);
+    e.z = static_cast<double>(r.z);
+    e.u = (e.x * e.x + e.y * e.y) + e.z * e.z;
+    e.h = half_angle_of_square(e.u);
+    return e;
+}
+// The exponential's quaternion from its coefficients, each component rounded once.
+XFORM_HD XFORM_INLINE quat<float> exp_quat_of(const exp_coefficients_d& e) noexcept {
+    return quat<float>(vec3<float>(static_cast<float>(e.x * e.h.k), static_cast<float>(e.y * e.h.k),
+                                   static_cast<float>(e.z * e.h.k)),
+                       static_cast<float>(e.h.c));
+}
+// Its matrix, Rodrigues' I + A hat(r) + B hat(r)^2 with A = sin(theta) / theta = 2 c k and
+// B = (1 - cos(theta)) / theta^2 = 2 k^2 (the reduced quaternion form, exact in double to the
+// coefficients' error since c^2 + theta^2 k^2 = 1 there), each entry rounded once.
+XFORM_HD XFORM_INLINE mat3<float> exp_mat3_of(const exp_coefficients_d& e) noexcept {
+    const double a = 2.0 * e.h.c * e.h.k, b = 2.0 * e.h.k * e.h.k;
+    const double xx = e.x * e.x, yy = e.y * e.y, zz = e.z * e.z;
+    const double bxy = b * (e.x * e.y), bxz = b * (e.x * e.z), byz = b * (e.y * e.z);
+    const double ax = a * e.x, ay = a * e.y, az = a * e.z;
+    using F = float;
+    return {{F(1.0 - b * (yy + zz)), F(bxy + az), F(bxz - ay)},
+            {F(bxy - az), F(1.0 - b * (xx + zz)), F(byz + ax)},
+            {F(bxz + ay), F(byz - ax), F(1.0 - b * (xx + yy))}};
+}
 } // namespace detail
 
-/// The unit quaternion of the rotation vector r (the exponential map):
-/// (sin(theta/2) / theta * r, cos(theta/2)) with theta = |r| from a scaled norm, so neither
-/// denormal nor huge r under- or overflows; r == 0 and denormal r give (r/2, 1). Any theta,
-/// beyond 2 pi included. |r| beyond the largest finite T, or NaN, gives NaN.
+namespace detail {
+// The exponential map by theta = |r|, its half-angle sine and cosine (sin_cos): every T and
+// every r. For float it serves the angles beyond the polynomial's domain, out of line, so that
+// the polynomial path stays small enough to be inlined.
 template <class T>
-[[nodiscard]] XFORM_HD inline quat<T> quat_from_rotation_vector(const vec3<T>& r) noexcept {
+XFORM_HD inline quat<T> quat_from_rotation_vector_by_angle(const vec3<T>& r) noexcept {
     const T theta = length(r);
     if (theta > detail::huge_rotation_angle<T>()) return detail::quat_from_huge_rotation_vector(r, theta);
     const detail::half_angle<T> e = detail::exp_coefficients(theta);
     return quat<T>(r * e.k, e.c);
 }
-
-/// The rotation matrix of the rotation vector r: Rodrigues' formula (slide 30) with
-/// 1 - cos(theta) = 2 sin^2(theta/2), through the half-angle quaternion, its matrix divided by
-/// the quaternion's squared norm so that the rounding of |q| does not show as non-orthogonality
-/// (4 eps measured over millions of samples, against 13 for the reduced 1 - 2(y^2 + z^2) form);
-/// same edges as `quat_from_rotation_vector` (r == 0 gives the identity).
 template <class T>
-[[nodiscard]] XFORM_HD inline mat3<T> mat3_from_rotation_vector(const vec3<T>& r) noexcept {
+XFORM_HD inline mat3<T> mat3_from_rotation_vector_by_angle(const vec3<T>& r) noexcept {
     const T theta = length(r);
     if (theta > detail::huge_rotation_angle<T>()) {
         const quat<T> q = detail::quat_from_huge_rotation_vector(r, theta);
@@ -353,6 +390,57 @@ template <class T>
     const detail::half_angle<T> e = detail::exp_coefficients(theta);
     const quat<T> q(r * e.k, e.c);
     return detail::mat3_from_quat_scaled(q, dot(q, q));
+}
+template <class T>
+XFORM_HD XFORM_COLD quat<T> quat_from_large_rotation_vector(const vec3<T>& r) noexcept {
+    return quat_from_rotation_vector_by_angle(r);
+}
+template <class T>
+XFORM_HD XFORM_COLD mat3<T> mat3_from_large_rotation_vector(const vec3<T>& r) noexcept {
+    return mat3_from_rotation_vector_by_angle(r);
+}
+} // namespace detail
+
+/// The unit quaternion of the rotation vector r (the exponential map):
+/// (sin(theta/2) / theta * r, cos(theta/2)), theta = |r|. Any theta, beyond 2 pi included.
+/// - float with |r| <= 6.32 (2 pi, and the floats near it, included; host code): from |r|^2 in
+///   double, without a square root, a division or a reduction (detail::half_angle_of_square), each
+///   component the exact exponential of the float input rounded once: within half an ulp plus
+///   2e-15 |r_i| (2e-15 for w).
+/// - Otherwise theta from a scaled norm, so neither denormal nor huge r under- or overflows, and
+///   the half-angle sine and cosine of the rounded theta (1.1 eps up to pi).
+/// r == 0 and denormal r give (r/2, 1), r/2 rounded once. |r| beyond the largest finite T, or NaN,
+/// gives NaN.
+template <class T>
+[[nodiscard]] XFORM_HD inline quat<T> quat_from_rotation_vector(const vec3<T>& r) noexcept {
+    if constexpr (detail::exp_by_polynomial<T>) {
+        const detail::exp_coefficients_d e = detail::exp_coefficients_of_square(r);
+        if (e.u <= detail::half_angle_of_square_limit) return detail::exp_quat_of(e);
+        return detail::quat_from_large_rotation_vector(r);
+    } else {
+        return detail::quat_from_rotation_vector_by_angle(r);
+    }
+}
+
+/// The rotation matrix of the rotation vector r: Rodrigues' formula (slide 30),
+/// I + (sin theta / theta) hat(r) + ((1 - cos theta) / theta^2) hat(r)^2, with
+/// 1 - cos(theta) = 2 sin^2(theta/2) so that small angles keep their relative accuracy.
+/// - float with |r| <= 6.32 (host code): the coefficients from |r|^2 in double as in
+///   `quat_from_rotation_vector`, the matrix in double, each entry rounded once: within half an
+///   ulp plus 5e-15 times the magnitudes of its terms, so orthogonal within about 1.5 eps.
+/// - Otherwise through the half-angle quaternion, its matrix divided by the quaternion's squared
+///   norm so that the rounding of |q| does not show as non-orthogonality (4 eps measured over
+///   millions of samples, against 13 for the reduced 1 - 2(y^2 + z^2) form).
+/// Same edges as `quat_from_rotation_vector` (r == 0 gives the identity, NaN gives NaN).
+template <class T>
+[[nodiscard]] XFORM_HD inline mat3<T> mat3_from_rotation_vector(const vec3<T>& r) noexcept {
+    if constexpr (detail::exp_by_polynomial<T>) {
+        const detail::exp_coefficients_d e = detail::exp_coefficients_of_square(r);
+        if (e.u <= detail::half_angle_of_square_limit) return detail::exp_mat3_of(e);
+        return detail::mat3_from_large_rotation_vector(r);
+    } else {
+        return detail::mat3_from_rotation_vector_by_angle(r);
+    }
 }
 
 /// The rotation vector of q (the log map), angle in [0, pi]: with q made canonical (w >= 0, and

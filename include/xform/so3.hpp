@@ -127,11 +127,17 @@ XFORM_HD inline axis_angle_sc<T> split_rotation_vector(const vec3<T>& phi) noexc
 }
 
 // exp(phi) from its split, bitwise as `quat_from_rotation_vector` (detail::exp_coefficients).
+// float (host code): that function itself, whose polynomial path does not use the split's sine.
 template <class T>
 XFORM_HD inline quat<T> quat_from_split(const vec3<T>& phi, const axis_angle_sc<T>& e) noexcept {
-    if (e.theta > huge_rotation_angle<T>()) return quat<T>(e.n * e.sh, e.ch);  // as quat_from_huge_rotation_vector
-    const T k = e.theta * T(0.5) == T(0) ? T(0.5) : e.sh / e.theta;
-    return quat<T>(phi * k, e.ch);
+    if constexpr (exp_by_polynomial<T>) {
+        static_cast<void>(e);
+        return quat_from_rotation_vector(phi);
+    } else {
+        if (e.theta > huge_rotation_angle<T>()) return quat<T>(e.n * e.sh, e.ch);  // as quat_from_huge_rotation_vector
+        const T k = e.theta * T(0.5) == T(0) ? T(0.5) : e.sh / e.theta;
+        return quat<T>(phi * k, e.ch);
+    }
 }
 
 // The log of q (bitwise as `rotation_vector`) with its unit axis and angle; sh and ch hold
@@ -194,8 +200,10 @@ XFORM_HD inline mat3<T> identity_plus_axis_terms(const vec3<T>& n, T a, T b) noe
 namespace so3 {
 
 /// The exponential map: the unit quaternion of the rotation vector phi (`quat_from_rotation_vector`,
-/// rotation.hpp): within 1.1 eps of the reference for angles up to pi, tiny and denormal ones
-/// included; beyond pi the rounding of |phi| adds about |phi|/4 eps (5 eps at 20 rad).
+/// rotation.hpp): float up to |phi| = 6.32, each component the exact exponential rounded once
+/// (within half an ulp plus 2e-15 |phi_i|); otherwise within 1.1 eps of the reference for angles
+/// up to pi, tiny and denormal ones included, and beyond pi the rounding of |phi| adds about
+/// |phi|/4 eps (5 eps at 20 rad).
 template <class T>
 [[nodiscard]] XFORM_HD inline quat<T> exp(const vec3<T>& phi) noexcept {
     return quat_from_rotation_vector(phi);

@@ -1,6 +1,7 @@
 // xform: the sine and cosine of one angle (detail::sin_cos), which the scalar functions that need
 // both call instead of std::sin and std::cos: the axis rotations, axis-angle, the exponential maps
-// (rotation vector, quaternion exp, SE(3)), slerp_long's arc beyond pi/2 and uniform random
+// (rotation vector, quaternion exp, SE(3); for float up to 6.32 rad they take
+// half_angle_of_square instead, below), slerp_long's arc beyond pi/2 and uniform random
 // rotations; and of four angles at once (detail::sin_cos4, detail::sin4: the four lanes of one
 // vector of doubles, each lane sin_cos's bits), which Euler angles to matrices and quaternions (three
 // angles) and slerp's weights (three sines) call. (t - sin t) / t keeps std::sin: glibc's sinf of
@@ -247,6 +248,42 @@ XFORM_HD inline sin_quad<T> sin4(T x0, T x1, T x2, T x3) noexcept {
         return {{std::sin(x0), std::sin(x1), std::sin(x2), std::sin(x3)}};
     }
 }
+
+/// The half-angle sine and cosine of theta from u = theta^2 alone, in double, for u in
+/// [0, half_angle_of_square_limit] = [0, 40] (theta <= 6.32: 2 pi, and every float near it, included):
+///   k = sin(theta/2) / theta = 1/2 + u P(u),   c = cos(theta/2) = 1 + u Q(u),
+/// P of degree 8 and Q of degree 9, Chebyshev fits on [0, 40] (mpmath chebyfit of (f(u) - f(0)) / u,
+/// so u = 0 gives 1/2 and 1 exactly; coefficients rounded to double), whose absolute errors are
+/// 7.0e-16 and 2.3e-16; the evaluation adds about 5e-16 to k and 1e-15 to c. No square root,
+/// division or reduction: the float exponential maps (rotation.hpp's quat_from_rotation_vector
+/// and mat3_from_rotation_vector, quat_exp.hpp's exp) take it where exp_by_polynomial<T>,
+/// forming u from the float inputs in double (exact squares) and rounding each result once.
+/// Outside the domain the values are meaningless (the callers test u first; a NaN u fails that
+/// test).
+struct half_angle_d {
+    double k;  // sin(theta/2) / theta
+    double c;  // cos(theta/2)
+};
+inline constexpr double half_angle_of_square_limit = 40.0;
+XFORM_HD XFORM_INLINE half_angle_d half_angle_of_square(double u) noexcept {
+    constexpr double p0 = -0x1.5555555555550p-6, p1 = 0x1.1111111110c15p-12, p2 = -0x1.a01a019fe4cefp-20;
+    constexpr double p3 = 0x1.71de3a47c0c9fp-28, p4 = -0x1.ae6452f9aa3ccp-37, p5 = 0x1.6123de9776068p-46;
+    constexpr double p6 = -0x1.ae68f78a41de8p-56, p7 = 0x1.92f3a785745e5p-66, p8 = -0x1.106c6890b8f50p-76;
+    constexpr double q0 = -0x1.0000000000000p-3, q1 = 0x1.5555555555529p-9, q2 = -0x1.6c16c16c159a7p-16;
+    constexpr double q3 = 0x1.a01a019fbb86cp-24, q4 = -0x1.27e4fb682a1ecp-32, q5 = 0x1.1eed8c1f5294ep-41;
+    constexpr double q6 = -0x1.9396a2b11d2d8p-51, q7 = 0x1.ae678404f04e9p-61, q8 = -0x1.661ec37c12decp-71;
+    constexpr double q9 = 0x1.b363a52597855p-82;
+    const double u2 = u * u, u4 = u2 * u2, u8 = u4 * u4;
+    // Estrin's scheme: a shorter dependency chain than Horner's
+    const double p = ((p0 + p1 * u) + u2 * (p2 + p3 * u)) + u4 * ((p4 + p5 * u) + u2 * (p6 + p7 * u)) + u8 * p8;
+    const double q = ((q0 + q1 * u) + u2 * (q2 + q3 * u)) + u4 * ((q4 + q5 * u) + u2 * (q6 + q7 * u)) + u8 * (q8 + q9 * u);
+    return {0.5 + u * p, 1.0 + u * q};
+}
+/// True where T's exponential maps take half_angle_of_square for small enough angles: float,
+/// where sin_cos has its polynomial (not in CUDA device code, whose double rate may be a small
+/// fraction of float's, nor with -ffast-math or excess precision).
+template <class T>
+inline constexpr bool exp_by_polynomial = std::is_same_v<T, float> && XFORM_DETAIL_SIN_COS_POLY;
 
 } // namespace detail
 
