@@ -38,7 +38,8 @@
 //    euler_to_mat3, euler_to_quat, rotation_vector and slerp within a few eps (stated at each),
 //    not bitwise; their double overloads are the scalar functions in a loop.
 //    quats_from_rotation_vectors and mat3s_from_rotation_vectors vectorize the scalar
-//    functions' own polynomial path (rotation.hpp), so they give the scalar results. Their out must not overlap in, except slerps' (out == q0 or out == q1
+//    functions' own polynomial path (rotation.hpp), so they give the scalar results. The
+//    trigonometric kernels' out must not overlap in, except slerps' (out == q0 or out == q1
 //    allowed).
 //
 // C++20: each function has a std::span overload (declared where the library has std::span,
@@ -597,12 +598,21 @@ XFORM_VECTORIZE inline void euler_gather(const euler_angles<float>* in, float* b
 // same order, vectorized across the block. True when some element's |r|^2 is beyond that path's
 // domain, or NaN: the caller recomputes those elements with the scalar function.
 XFORM_VECTORIZE inline bool exp_quat_block(const vec3<float>* in, quat<float>* out, std::size_t n) noexcept {
+    // The components into local streams, then interleaved: Clang 16 does not vectorize the
+    // quaternion stores of a single loop (4.9 against 0.9 ns an element, 1024 in L1, native),
+    // GCC vectorizes both (2.3 against 1.06).
+    float qx[batch_trig_block], qy[batch_trig_block], qz[batch_trig_block], qw[batch_trig_block];
     std::uint32_t rare = 0;
     for (std::size_t t = 0; t < n; ++t) {
         const exp_coefficients_d e = exp_coefficients_of_square(in[t]);
         rare |= static_cast<std::uint32_t>(!(e.u <= half_angle_of_square_limit));
-        out[t] = exp_quat_of(e);
+        const quat<float> q = exp_quat_of(e);
+        qx[t] = q.x;
+        qy[t] = q.y;
+        qz[t] = q.z;
+        qw[t] = q.w;
     }
+    for (std::size_t t = 0; t < n; ++t) out[t] = quat<float>(vec3<float>(qx[t], qy[t], qz[t]), qw[t]);
     return rare != 0;
 }
 XFORM_VECTORIZE inline bool exp_mat3_poly_block(const vec3<float>* in, mat3<float>* out, std::size_t n) noexcept {
