@@ -10,6 +10,7 @@
 // test_lie_accuracy.cpp; this file holds the behaviour, the identities and the edges.
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <string>
 #include <type_traits>
@@ -18,6 +19,7 @@
 #include <xform/se3.hpp>
 
 #include "core_support.hpp"
+#include "float_rounding.hpp"
 #include "lie_reference.hpp"
 #include "ref4.hpp"
 #include "xform_test.hpp"
@@ -1239,6 +1241,40 @@ TYPED_TEST(Se3, NanInGivesNanOut) {
     EXPECT_TRUE(any_nan(xform::se3::adjoint(nan_t, xform::twist<T>{{1, 0, 0}, {0, 1, 0}})));
     EXPECT_TRUE(xt::any_nan(xform::se3::plus(nan_t, xform::twist<T>{}).translation));
     EXPECT_TRUE(any_nan(xform::se3::minus(nan_q, xform::rigid<T>{})));
+}
+
+// ---- float se3::exp for |phi| <= 6.32: one rounding from double --------------------------------
+
+TEST(Se3ExpFloat, TranslationIsTheExactJlRhoRoundedOnceAndTheRotationIsSo3Exp) {
+    // For float phi with |phi|^2 <= 40, se3::exp computes J_l(phi) rho = rho + A phi x rho +
+    // B phi x (phi x rho) in double (A = 2 k^2, B = (t - sin t)/t^3: so3.hpp's polynomial path),
+    // each component rounded once, and the rotation by quat_from_rotation_vector's own path. The
+    // claim: each translation component within half an ulp of the long double J_l(phi) rho of the
+    // float inputs, beyond a slack of 5e-15 (|rho_i| + |phi| |rho| + |phi|^2 |rho|) (the
+    // coefficients' errors and the double roundings of the cross products); the rotation bitwise
+    // so3::exp(phi).
+    SCOPED_TRACE(xt::seed_trace());
+    xt::rng rng(45);
+    const std::vector<xform::vec3f> phis = xt::small_rotation_vectors(rng);
+    xt::worst_case w;
+    std::size_t i = 0;
+    for (const xform::vec3f& phi : phis) {
+        const ld scale = (i++ % 3 == 0) ? 1e-3L : (i % 3 == 1 ? 10.0L : 1e6L);
+        const xform::vec3f rho = xt::from_ld<float>(rng.unit_vector() * rng.uniform(0, scale));
+        const xform::rigid<float> x = xform::se3::exp(xform::twist<float>{rho, phi});
+        const xform::quat<float> q = xform::so3::exp(phi);
+        ASSERT_EQ(std::memcmp(&x.rotation, &q, sizeof q), 0) << xt::str(phi);
+        const lvec3 p = xt::to_ld(phi), r = xt::to_ld(rho);
+        const lvec3 ref = xt::so3_left_jacobian_ld(p) * r;
+        const ld np = length(p), nr = length(r);
+        const ld rc[3] = {r.x, r.y, r.z}, refc[3] = {ref.x, ref.y, ref.z};
+        const float got[3] = {x.translation.x, x.translation.y, x.translation.z};
+        for (int j = 0; j < 3; ++j)
+            w.add(xt::rounded_once_error(got[j], refc[j], 5e-15L * (std::fabs(rc[j]) + np * nr + np * np * nr)),
+                  [&] { return xt::str(phi) + " rho " + xt::str(rho); });
+    }
+    xt::record_measured("se3::exp<float> translation, |phi|^2 <= 40: ulps beyond the polynomial slack (" + w.where + ")", w.err);
+    EXPECT_LE(w.err, 0.5L) << w.where;
 }
 
 } // namespace

@@ -9,6 +9,7 @@
 #include <xform/so3.hpp>
 
 #include "core_support.hpp"
+#include "float_rounding.hpp"
 #include "lie_reference.hpp"
 #include "rotation_reference.hpp"
 #include "xform_test.hpp"
@@ -1160,6 +1161,67 @@ TYPED_TEST(So3, ExpLerpOfNanIsNan) {
     EXPECT_TRUE(all_nan(so3::exp_lerp(vn, v, T(0.5))));
     EXPECT_TRUE(all_nan(so3::exp_lerp(v, vn, T(0.5))));
     EXPECT_TRUE(all_nan(so3::exp_lerp(v, v, n)));
+}
+
+// ---- float Jacobians for |phi| <= 6.32: one rounding from double -------------------------------
+
+TEST(So3JacobianFloat, EachEntryIsTheExactJacobianRoundedOnceUpToTwoPi) {
+    // For float phi with |phi|^2 <= 40 the Jacobians are I + s A hat(phi) + B hat(phi)^2 in double
+    // (so3.hpp: A = 2 k^2 from detail::half_angle_of_square, B = (t - sin t)/t^3 by its own
+    // polynomial, within 5.7e-16), each entry rounded once. The claim: within half an ulp of the
+    // long double Jacobian of the float phi, beyond a slack of 5e-15 times the magnitudes of the
+    // entry's terms (|phi_i phi_j| + |phi_k| off the diagonal, phi_j^2 + phi_k^2 on it: A is within
+    // 2.4e-15, B within 1e-15, the products round at 1.1e-16) plus 2e-16. B off by 1e-12 fails.
+    SCOPED_TRACE(xt::seed_trace());
+    xt::rng rng(43);
+    const std::vector<xform::vec3f> inputs = xt::small_rotation_vectors(rng);
+    ASSERT_GT(inputs.size(), 120000u);
+    xt::worst_case wl, wr;
+    for (const xform::vec3f& phi : inputs) {
+        const lvec3 p = xt::to_ld(phi);
+        const ld pc[3] = {p.x, p.y, p.z};
+        const lmat3 refl = xt::so3_left_jacobian_ld(p), refr = xt::so3_right_jacobian_ld(p);
+        const xform::mat3<float> jl = so3::left_jacobian(phi), jr = so3::right_jacobian(phi);
+        for (int c = 0; c < 3; ++c)
+            for (int w = 0; w < 3; ++w) {
+                const int k = 3 - c - w;  // the third index, for an off-diagonal entry
+                const ld terms = c == w ? pc[(c + 1) % 3] * pc[(c + 1) % 3] + pc[(c + 2) % 3] * pc[(c + 2) % 3]
+                                        : std::fabs(pc[c] * pc[w]) + std::fabs(pc[k]);
+                const ld slack = 5e-15L * terms + 2e-16L;
+                wl.add(xt::rounded_once_error(jl[c][w], refl.c[c][w], slack), [&] { return xt::str(phi); });
+                wr.add(xt::rounded_once_error(jr[c][w], refr.c[c][w], slack), [&] { return xt::str(phi); });
+            }
+    }
+    xt::record_measured("so3::left_jacobian<float>, |phi|^2 <= 40: ulps beyond the polynomial slack (" + wl.where + ")", wl.err);
+    xt::record_measured("so3::right_jacobian<float>, |phi|^2 <= 40: ulps beyond the polynomial slack (" + wr.where + ")", wr.err);
+    EXPECT_LE(wl.err, 0.5L) << wl.where;
+    EXPECT_LE(wr.err, 0.5L) << wr.where;
+}
+
+TEST(So3JacobianFloat, ExpWithJacobianIsExpAndTheRightJacobianOnBothSidesOfTheDomain) {
+    // Inside |phi|^2 <= 40 (the polynomial path) and beyond it (the axis-angle path), NaN included:
+    // the rotation bitwise so3::exp, the matrix right_jacobian's within 2 eps (contraction may
+    // differ between the two call sites; measured 0 where it does not).
+    xt::rng rng(44);
+    std::vector<xform::vec3f> inputs;
+    for (int i = 0; i < 20000; ++i)
+        inputs.push_back(xt::from_ld<float>(rng.unit_vector() * rng.uniform(0, i % 2 == 0 ? 6.3L : 30.0L)));
+    inputs.push_back(xform::vec3f(std::sqrt(40.0f), 0.0f, 0.0f));
+    inputs.push_back(xform::vec3f(std::nextafter(std::sqrt(40.0f), 10.0f), 0.0f, 0.0f));
+    std::size_t beyond = 0;
+    for (const xform::vec3f& phi : inputs) {
+        beyond += xt::square_in_double(phi) > 40.0;
+        const so3::exp_and_jacobian<float> ej = so3::exp_with_jacobian(phi);
+        const xform::quat<float> q = so3::exp(phi);
+        EXPECT_EQ(std::memcmp(&ej.rotation, &q, sizeof q), 0) << xt::str(phi);
+        const xform::mat3<float> jr = so3::right_jacobian(phi);
+        const float tol = 2 * std::numeric_limits<float>::epsilon() * 4;  // 2 eps of entries up to 4
+        for (int c = 0; c < 3; ++c)
+            for (int w = 0; w < 3; ++w) EXPECT_NEAR(ej.right_jacobian[c][w], jr[c][w], tol) << xt::str(phi);
+    }
+    EXPECT_GT(beyond, 5000u);
+    const so3::exp_and_jacobian<float> nan = so3::exp_with_jacobian(xform::vec3f(std::nanf(""), 0.0f, 0.0f));
+    EXPECT_TRUE(all_nan(nan.rotation));
 }
 
 } // namespace

@@ -354,11 +354,9 @@ XFORM_HD XFORM_INLINE quat<float> exp_quat_of(const exp_coefficients_d& e) noexc
                                    static_cast<float>(e.z * e.h.k)),
                        static_cast<float>(e.h.c));
 }
-// Its matrix, Rodrigues' I + A hat(r) + B hat(r)^2 with A = sin(theta) / theta = 2 c k and
-// B = (1 - cos(theta)) / theta^2 = 2 k^2 (the reduced quaternion form, exact in double to the
-// coefficients' error since c^2 + theta^2 k^2 = 1 there), each entry rounded once.
-XFORM_HD XFORM_INLINE mat3<float> exp_mat3_of(const exp_coefficients_d& e) noexcept {
-    const double a = 2.0 * e.h.c * e.h.k, b = 2.0 * e.h.k * e.h.k;
+// I + a hat(r) + b hat(r)^2 in double (hat(r)^2 = r r^T - |r|^2 I), each entry rounded once:
+// Rodrigues' matrix below, and the SO(3) Jacobians (so3.hpp) with their own a and b.
+XFORM_HD XFORM_INLINE mat3<float> identity_plus_vector_terms(const exp_coefficients_d& e, double a, double b) noexcept {
     const double xx = e.x * e.x, yy = e.y * e.y, zz = e.z * e.z;
     const double bxy = b * (e.x * e.y), bxz = b * (e.x * e.z), byz = b * (e.y * e.z);
     const double ax = a * e.x, ay = a * e.y, az = a * e.z;
@@ -366,6 +364,12 @@ XFORM_HD XFORM_INLINE mat3<float> exp_mat3_of(const exp_coefficients_d& e) noexc
     return {{F(1.0 - b * (yy + zz)), F(bxy + az), F(bxz - ay)},
             {F(bxy - az), F(1.0 - b * (xx + zz)), F(byz + ax)},
             {F(bxz + ay), F(byz - ax), F(1.0 - b * (xx + yy))}};
+}
+// The exponential's matrix, Rodrigues' I + A hat(r) + B hat(r)^2 with A = sin(theta) / theta =
+// 2 c k and B = (1 - cos(theta)) / theta^2 = 2 k^2 (the reduced quaternion form, exact in double
+// to the coefficients' error since c^2 + theta^2 k^2 = 1 there), each entry rounded once.
+XFORM_HD XFORM_INLINE mat3<float> exp_mat3_of(const exp_coefficients_d& e) noexcept {
+    return identity_plus_vector_terms(e, 2.0 * e.h.c * e.h.k, 2.0 * e.h.k * e.h.k);
 }
 } // namespace detail
 

@@ -204,6 +204,34 @@ XFORM_HD inline mat6<T> se3_left_jacobian_inverse(const vec3<T>& rho, const vec3
     return mat6<T>::from_blocks(ji, -(ji * se3_q(rho, e) * ji), mat3<T>::zero(), ji);
 }
 
+// se3::exp by the unit axis and angle: every T and twist; for float out of line, the angles
+// beyond the polynomial's domain and NaN.
+template <class T>
+XFORM_HD inline rigid<T> se3_exp_by_angle(const twist<T>& xi) noexcept {
+    const axis_angle_sc<T> e = split_rotation_vector(xi.angular);
+    const jacobian_coefficients<T> k = so3_jacobian_coefficients(e);
+    const vec3<T> nr = cross(e.n, xi.linear);
+    const vec3<T> t = xi.linear + nr * k.a + cross(e.n, nr) * k.b;  // J_l(phi) rho
+    return {quat_from_split(xi.angular, e), t};                      // bitwise so3::exp(phi)
+}
+template <class T>
+XFORM_HD XFORM_COLD rigid<T> se3_exp_of_large(const twist<T>& xi) noexcept {
+    return se3_exp_by_angle(xi);
+}
+// float phi inside the exponential's polynomial domain (rotation.hpp): the rotation is
+// exp_quat_of (bitwise so3::exp(phi)); the translation J_l(phi) rho = rho + A phi x rho +
+// B phi x (phi x rho), A = 2 k^2 and B = (t - sin t)/t^3 as in so3_jacobian_of_square, in double,
+// each component rounded once.
+XFORM_HD XFORM_INLINE rigid<float> se3_exp_of_square(const exp_coefficients_d& e, const vec3<float>& rho) noexcept {
+    const double a = 2.0 * e.h.k * e.h.k, b = t_minus_sin_over_t3_of_square(e.u);
+    const double rx = static_cast<double>(rho.x), ry = static_cast<double>(rho.y), rz = static_cast<double>(rho.z);
+    const double cx = e.y * rz - e.z * ry, cy = e.z * rx - e.x * rz, cz = e.x * ry - e.y * rx;  // phi x rho
+    const double dx = e.y * cz - e.z * cy, dy = e.z * cx - e.x * cz, dz = e.x * cy - e.y * cx;  // phi x (phi x rho)
+    const vec3<float> t(static_cast<float>(rx + a * cx + b * dx), static_cast<float>(ry + a * cy + b * dy),
+                        static_cast<float>(rz + a * cz + b * dz));
+    return {exp_quat_of(e), t};
+}
+
 } // namespace detail
 
 namespace se3 {
@@ -226,13 +254,18 @@ template <class T>
 /// The exponential map: the rigid transform (exp(phi), J_l(phi) rho) of the twist (rho, phi),
 /// the screw motion of unit duration. Exact at phi == 0 (a pure translation by rho); finite for
 /// every finite twist; NaN gives NaN, and so does an infinite component (inf * 0 in the V matrix).
+/// The rotation is bitwise so3::exp(phi). float with |phi| <= 6.32 (host code): J_l(phi) rho =
+/// rho + A phi x rho + B phi x (phi x rho) in double with so3::left_jacobian's polynomial
+/// coefficients, each component rounded once; otherwise by the unit axis and angle.
 template <class T>
 [[nodiscard]] XFORM_HD inline rigid<T> exp(const twist<T>& xi) noexcept {
-    const detail::axis_angle_sc<T> e = detail::split_rotation_vector(xi.angular);
-    const detail::jacobian_coefficients<T> k = detail::so3_jacobian_coefficients(e);
-    const vec3<T> nr = cross(e.n, xi.linear);
-    const vec3<T> t = xi.linear + nr * k.a + cross(e.n, nr) * k.b;  // J_l(phi) rho
-    return {detail::quat_from_split(xi.angular, e), t};  // bitwise so3::exp(phi)
+    if constexpr (detail::exp_by_polynomial<T>) {
+        const detail::exp_coefficients_d e = detail::exp_coefficients_of_square(xi.angular);
+        if (e.u <= detail::half_angle_of_square_limit) return detail::se3_exp_of_square(e, xi.linear);
+        return detail::se3_exp_of_large(xi);
+    } else {
+        return detail::se3_exp_by_angle(xi);
+    }
 }
 
 /// The log map: the twist (J_l(phi)^-1 t, phi) of a rigid transform, phi = so3::log(rotation)

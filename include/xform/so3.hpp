@@ -24,7 +24,11 @@
 // where the closed form stops cancelling (t < 1.5 and t < 1.7, 6 and 8 terms in float, 10 and 15
 // in double), so every coefficient is relatively accurate to a few eps for every angle, tiny
 // and denormal angles included, and nothing underflows or overflows: the Jacobians are built from
-// the unit axis n = phi/|phi|, so huge angles stay finite. Measured accuracy: docs/lie.md.
+// the unit axis n = phi/|phi|, so huge angles stay finite. float up to |phi| = 6.32 (host
+// code) takes another path for exp, the Jacobians J_l and J_r and se3::exp: (1 - cos t)/t^2 and
+// (t - sin t)/t^3 as polynomials in |phi|^2 in double (no square root, division or series
+// branch), the vector form I + A hat(phi) + B hat(phi)^2, each entry rounded once. Measured
+// accuracy: docs/lie.md.
 //
 // Singularities: the exponential map and the Jacobians are smooth everywhere; the inverse
 // Jacobians are singular on the shells |phi| = 2 pi k (k >= 1), where (t/2) cot(t/2) has poles:
@@ -195,6 +199,52 @@ XFORM_HD inline mat3<T> identity_plus_axis_terms(const vec3<T>& n, T a, T b) noe
             {bn.x * n.z + an.y, bn.y * n.z - an.x, d + bn.z * n.z}};
 }
 
+// (t - sin t) / t^3 from u = t^2 alone, in double, for u in [0, half_angle_of_square_limit] = [0, 40]:
+// 1/6 + u R(u), R of degree 10, a Chebyshev fit on [0, 40] as detail::half_angle_of_square's
+// (mpmath chebyfit of (f(u) - 1/6) / u; coefficients rounded to double): absolute error 5.7e-16
+// with the evaluation, against a value in [0.025, 1/6].
+XFORM_HD XFORM_INLINE double t_minus_sin_over_t3_of_square(double u) noexcept {
+    constexpr double r0 = -0x1.1111111111109p-7, r1 = 0x1.a01a01a0193e4p-13, r2 = -0x1.71de3a553b8bfp-19;
+    constexpr double r3 = 0x1.ae645675c62d2p-26, r4 = -0x1.6124604527270p-33, r5 = 0x1.ae7f21b145395p-41;
+    constexpr double r6 = -0x1.952a5c0b19e6ep-49, r7 = 0x1.2f3049071030ap-57, r8 = -0x1.702c7d492a7dep-66;
+    constexpr double r9 = 0x1.66f297f94a1e8p-75, r10 = -0x1.d24d49886d718p-85;
+    const double u2 = u * u, u4 = u2 * u2, u8 = u4 * u4;
+    const double r = ((r0 + r1 * u) + u2 * (r2 + r3 * u)) + u4 * ((r4 + r5 * u) + u2 * (r6 + r7 * u)) +
+                     u8 * ((r8 + r9 * u) + u2 * r10);
+    return 1.0 / 6.0 + u * r;
+}
+
+// The SO(3) Jacobians of float phi inside the exponential's polynomial domain (rotation.hpp:
+// exp_coefficients_of_square), in the vector form I + s A hat(phi) + B hat(phi)^2 with
+// A = (1 - cos t)/t^2 = 2 k^2, B = (t - sin t)/t^3, s = +1 (left) or -1 (right): in double, each
+// entry rounded once (within half an ulp plus about 1e-14 of the exact Jacobian of the float phi).
+XFORM_HD XFORM_INLINE mat3<float> so3_jacobian_of_square(const exp_coefficients_d& e, double s) noexcept {
+    return identity_plus_vector_terms(e, s * (2.0 * e.h.k * e.h.k), t_minus_sin_over_t3_of_square(e.u));
+}
+
+// The Jacobians by the unit axis and angle (split_rotation_vector): every T and phi; for float
+// out of line, the angles beyond the polynomial's domain and NaN.
+template <class T>
+XFORM_HD inline mat3<T> so3_jacobian_by_angle(const vec3<T>& phi, bool left) noexcept {
+    const axis_angle_sc<T> e = split_rotation_vector(phi);
+    const jacobian_coefficients<T> k = so3_jacobian_coefficients(e);
+    return identity_plus_axis_terms(e.n, left ? k.a : -k.a, k.b);
+}
+template <class T>
+XFORM_HD XFORM_COLD mat3<T> so3_jacobian_of_large(const vec3<T>& phi, bool left) noexcept {
+    return so3_jacobian_by_angle(phi, left);
+}
+template <class T>
+XFORM_HD inline mat3<T> so3_jacobian(const vec3<T>& phi, bool left) noexcept {
+    if constexpr (exp_by_polynomial<T>) {
+        const exp_coefficients_d e = exp_coefficients_of_square(phi);
+        if (e.u <= half_angle_of_square_limit) return so3_jacobian_of_square(e, left ? 1.0 : -1.0);
+        return so3_jacobian_of_large(phi, left);
+    } else {
+        return so3_jacobian_by_angle(phi, left);
+    }
+}
+
 } // namespace detail
 
 namespace so3 {
@@ -232,21 +282,20 @@ template <class T>
 /// The left Jacobian of the exponential map, J_l(phi) = I + (1 - cos t)/t^2 hat(phi)
 /// + (t - sin t)/t^3 hat(phi)^2 (t = |phi|): exp(phi + d) ~= exp(J_l(phi) d) exp(phi) to first order.
 /// Also the V matrix of SE(3): exp((rho, phi)) has translation J_l(phi) rho. Exactly I at
-/// phi == 0; smooth and finite for every finite phi; NaN gives NaN.
+/// phi == 0; smooth and finite for every finite phi; NaN gives NaN. float with |phi| <= 6.32
+/// (host code): both coefficients as polynomials in |phi|^2, the matrix in double, each entry
+/// rounded once (half an ulp of the exact Jacobian plus about 5e-15 times its terms); otherwise by
+/// the unit axis and angle.
 template <class T>
 [[nodiscard]] XFORM_HD inline mat3<T> left_jacobian(const vec3<T>& phi) noexcept {
-    const detail::axis_angle_sc<T> e = detail::split_rotation_vector(phi);
-    const detail::jacobian_coefficients<T> k = detail::so3_jacobian_coefficients(e);
-    return detail::identity_plus_axis_terms(e.n, k.a, k.b);
+    return detail::so3_jacobian(phi, true);
 }
 
 /// The right Jacobian of the exponential map, J_r(phi) = J_l(-phi) = J_l(phi)^T:
 /// exp(phi + d) ~= exp(phi) exp(J_r(phi) d) to first order. Edges as `left_jacobian`.
 template <class T>
 [[nodiscard]] XFORM_HD inline mat3<T> right_jacobian(const vec3<T>& phi) noexcept {
-    const detail::axis_angle_sc<T> e = detail::split_rotation_vector(phi);
-    const detail::jacobian_coefficients<T> k = detail::so3_jacobian_coefficients(e);
-    return detail::identity_plus_axis_terms(e.n, -k.a, k.b);
+    return detail::so3_jacobian(phi, false);
 }
 
 /// The inverse of the left Jacobian, J_l^-1(phi) = I - hat(phi)/2 + (1 - (t/2) cot(t/2))/t^2
@@ -275,14 +324,34 @@ struct exp_and_jacobian {
     mat3<T> right_jacobian; ///< J_r(phi)
 };
 
-/// `exp(phi)` and `right_jacobian(phi)` together (one sin and cos of phi's half angle):
+} // namespace so3
+namespace detail {
+template <class T>
+XFORM_HD inline so3::exp_and_jacobian<T> so3_exp_with_jacobian_by_angle(const vec3<T>& phi) noexcept {
+    const axis_angle_sc<T> e = split_rotation_vector(phi);
+    const jacobian_coefficients<T> k = so3_jacobian_coefficients(e);
+    return {quat_from_split(phi, e), identity_plus_axis_terms(e.n, -k.a, k.b)};
+}
+template <class T>
+XFORM_HD XFORM_COLD so3::exp_and_jacobian<T> so3_exp_with_jacobian_of_large(const vec3<T>& phi) noexcept {
+    return so3_exp_with_jacobian_by_angle(phi);
+}
+} // namespace detail
+namespace so3 {
+
+/// `exp(phi)` and `right_jacobian(phi)` together (one evaluation of the half-angle coefficients:
+/// for float up to |phi| = 6.32 the polynomials in |phi|^2, otherwise one sin and cos):
 /// bitwise the same rotation as `exp` and the same matrix as `right_jacobian` (unless a compiler
 /// contracts the two call sites into multiply-adds differently: then within 2 eps).
 template <class T>
 [[nodiscard]] XFORM_HD inline exp_and_jacobian<T> exp_with_jacobian(const vec3<T>& phi) noexcept {
-    const detail::axis_angle_sc<T> e = detail::split_rotation_vector(phi);
-    const detail::jacobian_coefficients<T> k = detail::so3_jacobian_coefficients(e);
-    return {detail::quat_from_split(phi, e), detail::identity_plus_axis_terms(e.n, -k.a, k.b)};
+    if constexpr (detail::exp_by_polynomial<T>) {
+        const detail::exp_coefficients_d e = detail::exp_coefficients_of_square(phi);
+        if (e.u <= detail::half_angle_of_square_limit) return {detail::exp_quat_of(e), detail::so3_jacobian_of_square(e, -1.0)};
+        return detail::so3_exp_with_jacobian_of_large(phi);
+    } else {
+        return detail::so3_exp_with_jacobian_by_angle(phi);
+    }
 }
 
 /// A tangent vector and the inverse right Jacobian at it.
