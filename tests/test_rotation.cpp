@@ -1,7 +1,9 @@
 // The rotation core (include/xform/rotation.hpp): behaviour, edges, the lecture's derivations,
 // and the comparisons with GLM. Accuracy sweeps per regime are in test_rotation_accuracy.cpp.
+#include <cfenv>
 #include <cmath>
 #include <complex>
+#include <cstring>
 #include <limits>
 #include <string>
 #include <vector>
@@ -9,6 +11,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtx/matrix_interpolation.hpp>
 #include <glm/gtx/vector_angle.hpp>
+#include <xform/batch.hpp>
 #include <xform/quat_exp.hpp>
 
 #include "core_support.hpp"
@@ -579,8 +582,9 @@ TYPED_TEST(Rotation, GlmDefectAngleUsesAcosAndLosesSmallAnglesInAxis) {
 // plus about 1e-15): 2e-15 |r_i| for the quaternion's vector part and 2e-15 for w; for a matrix
 // entry, whose coefficients A = 2 c k and B = 2 k^2 are then within 4e-15 and 2.4e-15, 5e-15
 // times the magnitudes of its terms (|r_k| and |r_i r_j| off the diagonal, r_j^2 + r_k^2 on it)
-// plus 2e-16 for the roundings of 1 - B (...). A one-ulp error anywhere fails, and so does a
-// polynomial off by 1e-13.
+// plus 2e-16 for the roundings of 1 - B (...). A one-ulp error fails wherever the slack is below
+// an ulp (all but the few floats nearest 2 pi for x, y, z and nearest pi for w, whose components
+// tend to 0), and so does a polynomial off by 1e-13.
 
 using xt::exp_lquat, xt::lmat3, xt::lquat, xt::lvec3, xt::to_lmat3;
 
@@ -639,11 +643,34 @@ TEST(RotationExpFloat, ZeroTinyAndSubnormalVectorsAreHalvedExactly) {
     }
 }
 
+TEST(RotationExpFloat, HugeFiniteVectorsRaiseNoInvalidOperation) {
+    // Outside the polynomial's domain the scalar functions evaluate its coefficients on 0, not on
+    // |r|^2 (inf for this r: inf - inf would raise FE_INVALID on a value that is never used). The
+    // batch kernels evaluate every lane (their flags are not part of their contract) and hand such
+    // elements to the scalar functions: the same results.
+    volatile float big = 1e30f;  // not folded at compile time
+    const xform::vec3f r(big, -big * 0.5f, 3.0f);
+    std::feclearexcept(FE_ALL_EXCEPT);
+    const xform::quat<float> q = xform::quat_from_rotation_vector(r);
+    const xform::mat3<float> m = xform::mat3_from_rotation_vector(r);
+    EXPECT_EQ(std::fetestexcept(FE_INVALID), 0);  // (length's scaled norm may raise FE_OVERFLOW first: not new)
+    EXPECT_NEAR(static_cast<double>(xform::norm(q)), 1.0, 1e-6);
+    std::vector<xform::vec3f> rs(9, xform::vec3f(0.1f, 0.2f, 0.3f));
+    rs[4] = r;
+    std::vector<xform::quat<float>> qs(rs.size());
+    std::vector<xform::mat3<float>> ms(rs.size());
+    xform::quats_from_rotation_vectors(rs.data(), qs.data(), rs.size());
+    xform::mat3s_from_rotation_vectors(rs.data(), ms.data(), rs.size());
+    EXPECT_EQ(std::memcmp(&qs[4], &q, sizeof q), 0);
+    EXPECT_EQ(std::memcmp(&ms[4], &m, sizeof m), 0);
+}
+
 TEST(RotationExpFloat, QuatExpWithARealPartIsTheExactExponentialWithinOneAndAHalfUlp) {
     // exp((v, w)), 4 |v|^2 <= 40: E = std::exp(w) in float (glibc: within 0.502 ulp, so a relative
     // 1.004 x 2^-24), times the double coefficients, rounded once. A relative 1.004 x 2^-24 of a
     // component is at most 1.004 ulps at its magnitude, the rounding adds 0.5: 1.504 ulp, beyond
-    // the polynomial's slack (5e-15 |v_i| E for the vector part, 3e-15 E for w: the slack of 2v, times E).
+    // the polynomial's slack (2.5e-15 |v_i| E for the vector part: k's 1.2e-15 times |2 v_i|, and
+    // the products' roundings; 3e-15 E for w), as quat_exp.hpp documents.
     SCOPED_TRACE(xt::seed_trace());
     xt::rng rng(42);
     xt::worst_case w;
@@ -656,8 +683,8 @@ TEST(RotationExpFloat, QuatExpWithARealPartIsTheExactExponentialWithinOneAndAHal
         const ld a = length(vl), ew = std::exp(static_cast<ld>(re));
         const ld s = a == 0 ? 1 : std::sin(a) / a;
         const ld ref[4] = {ew * s * vl.x, ew * s * vl.y, ew * s * vl.z, ew * std::cos(a)};
-        const ld slack[4] = {5e-15L * ew * std::fabs(vl.x), 5e-15L * ew * std::fabs(vl.y), 5e-15L * ew * std::fabs(vl.z),
-                             3e-15L * ew};
+        const ld slack[4] = {2.5e-15L * ew * std::fabs(vl.x), 2.5e-15L * ew * std::fabs(vl.y),
+                             2.5e-15L * ew * std::fabs(vl.z), 3e-15L * ew};
         const float got[4] = {e.x, e.y, e.z, e.w};
         for (int j = 0; j < 4; ++j)
             w.add(rounded_once_error(got[j], ref[j], slack[j]), [&] { return xt::str(v) + " w " + xt::str(re); });

@@ -1259,7 +1259,8 @@ TEST(Se3ExpFloat, TranslationIsTheExactJlRhoRoundedOnceAndTheRotationIsSo3Exp) {
     xt::worst_case w;
     std::size_t i = 0;
     for (const xform::vec3f& phi : phis) {
-        const ld scale = (i++ % 3 == 0) ? 1e-3L : (i % 3 == 1 ? 10.0L : 1e6L);
+        const std::size_t m = i++ % 3;
+        const ld scale = m == 0 ? 1e-3L : (m == 1 ? 10.0L : 1e6L);
         const xform::vec3f rho = xt::from_ld<float>(rng.unit_vector() * rng.uniform(0, scale));
         const xform::rigid<float> x = xform::se3::exp(xform::twist<float>{rho, phi});
         const xform::quat<float> q = xform::so3::exp(phi);

@@ -1201,7 +1201,7 @@ TEST(So3JacobianFloat, EachEntryIsTheExactJacobianRoundedOnceUpToTwoPi) {
 TEST(So3JacobianFloat, ExpWithJacobianIsExpAndTheRightJacobianOnBothSidesOfTheDomain) {
     // Inside |phi|^2 <= 40 (the polynomial path) and beyond it (the axis-angle path), NaN included:
     // the rotation bitwise so3::exp, the matrix right_jacobian's within 2 eps (contraction may
-    // differ between the two call sites; measured 0 where it does not).
+    // differ between the two call sites; 0 differ where it does not).
     xt::rng rng(44);
     std::vector<xform::vec3f> inputs;
     for (int i = 0; i < 20000; ++i)
@@ -1215,7 +1215,7 @@ TEST(So3JacobianFloat, ExpWithJacobianIsExpAndTheRightJacobianOnBothSidesOfTheDo
         const xform::quat<float> q = so3::exp(phi);
         EXPECT_EQ(std::memcmp(&ej.rotation, &q, sizeof q), 0) << xt::str(phi);
         const xform::mat3<float> jr = so3::right_jacobian(phi);
-        const float tol = 2 * std::numeric_limits<float>::epsilon() * 4;  // 2 eps of entries up to 4
+        const float tol = 2 * std::numeric_limits<float>::epsilon();  // 2 eps: the entries are at most 1 (|J|_2 <= 1)
         for (int c = 0; c < 3; ++c)
             for (int w = 0; w < 3; ++w) EXPECT_NEAR(ej.right_jacobian[c][w], jr[c][w], tol) << xt::str(phi);
     }

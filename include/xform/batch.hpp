@@ -604,7 +604,7 @@ XFORM_VECTORIZE inline bool exp_quat_block(const vec3<float>* in, quat<float>* o
     float qx[batch_trig_block], qy[batch_trig_block], qz[batch_trig_block], qw[batch_trig_block];
     std::uint32_t rare = 0;
     for (std::size_t t = 0; t < n; ++t) {
-        const exp_coefficients_d e = exp_coefficients_of_square(in[t]);
+        const exp_coefficients_d e = exp_coefficients_of_square<false>(in[t]);
         rare |= static_cast<std::uint32_t>(!(e.u <= half_angle_of_square_limit));
         const quat<float> q = exp_quat_of(e);
         qx[t] = q.x;
@@ -622,7 +622,7 @@ XFORM_VECTORIZE inline bool exp_mat3_poly_block(const vec3<float>* in, mat3<floa
     double k[batch_trig_block], c[batch_trig_block];
     std::uint32_t rare = 0;
     for (std::size_t t = 0; t < n; ++t) {
-        const exp_coefficients_d e = exp_coefficients_of_square(in[t]);
+        const exp_coefficients_d e = exp_coefficients_of_square<false>(in[t]);
         rare |= static_cast<std::uint32_t>(!(e.u <= half_angle_of_square_limit));
         k[t] = e.h.k;
         c[t] = e.h.c;
@@ -707,7 +707,7 @@ XFORM_HD inline void euler_to_quats(euler_order order, const euler_angles<T>* in
 /// is the scalar function's (tests/test_batch_trig.cpp: bitwise, or within 2 eps where a compiler
 /// contracts the two differently; each component within half an ulp plus 2e-15 |r_i| of the
 /// exact exponential); an element beyond |r| = 6.32, or NaN, is computed by the scalar function
-/// itself. double, CUDA device code and -ffast-math builds: the scalar function in a loop. out
+/// itself (the vectorized pass evaluates it too, so it may raise floating-point flags). double, CUDA device code and -ffast-math builds: the scalar function in a loop. out
 /// must not overlap in; n == 0 does nothing.
 template <class T>
 XFORM_VECTORIZE XFORM_HD inline void quats_from_rotation_vectors(const vec3<T>* in, quat<T>* out, std::size_t n) noexcept {

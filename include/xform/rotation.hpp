@@ -3,8 +3,8 @@
 //
 // Accuracy (worst case over every regime, in eps of T, measured against long double; see
 // docs/accuracy.md): exp to quat 4 and |1 - |q|| 2; exp to matrix entries 8, orthogonality 12
-// (float up to |r| = 6.32: each component the exact exponential rounded once, see
-// quat_from_rotation_vector); log 8 (rotation) and 6 (angle) for every angle in [0, pi], exactly
+// (float up to |r| = 6.32: each component within half an ulp plus 2e-15 |r_i| of the exact
+// exponential, see quat_from_rotation_vector); log 8 (rotation) and 6 (angle) for every angle in [0, pi], exactly
 // pi included; matrix to quat 3; quat to matrix 4 for |q| = 1 +- 1e-3.
 //
 // A rotation vector r is axis times angle: theta = |r|, r_hat = r / theta.
@@ -339,13 +339,22 @@ struct exp_coefficients_d {
     double u;        // |r|^2: beyond half_angle_of_square_limit, or NaN, outside this path's domain
     half_angle_d h;  // sin(theta/2) / theta and cos(theta/2), where u is in the domain
 };
+// Guarded (the scalar functions): outside the domain, or for NaN, the polynomials see 0 instead of
+// u (a select), so that a huge finite r raises no FE_INVALID (inf - inf) on a value that is never
+// used. Unguarded (the batch kernels' vectorized pass, where the select stopped GCC 12 vectorizing
+// the quaternion loop: 6.5 against 1.4 ns an element): the polynomials on u whatever it is.
+template <bool Guarded = true>
 XFORM_HD XFORM_INLINE exp_coefficients_d exp_coefficients_of_square(const vec3<float>& r) noexcept {
     exp_coefficients_d e{};
     e.x = static_cast<double>(r.x);
     e.y = static_cast<double>(r.y);
     e.z = static_cast<double>(r.z);
     e.u = (e.x * e.x + e.y * e.y) + e.z * e.z;
-    e.h = half_angle_of_square(e.u);
+    if constexpr (Guarded) {
+        e.h = half_angle_of_square(e.u <= half_angle_of_square_limit ? e.u : 0.0);
+    } else {
+        e.h = half_angle_of_square(e.u);
+    }
     return e;
 }
 // The exponential's quaternion from its coefficients, each component rounded once.
@@ -409,8 +418,9 @@ XFORM_HD XFORM_COLD mat3<T> mat3_from_large_rotation_vector(const vec3<T>& r) no
 /// (sin(theta/2) / theta * r, cos(theta/2)), theta = |r|. Any theta, beyond 2 pi included.
 /// - float with |r| <= 6.32 (2 pi, and the floats near it, included; host code): from |r|^2 in
 ///   double, without a square root, a division or a reduction (detail::half_angle_of_square), each
-///   component the exact exponential of the float input rounded once: within half an ulp plus
-///   2e-15 |r_i| (2e-15 for w).
+///   component rounded once from double: within half an ulp plus 2e-15 |r_i| (2e-15 for w) of the
+///   exact exponential of the float input (in ulps, components near 0 at theta near 2 pi, and w
+///   near pi, keep only the absolute 2e-15).
 /// - Otherwise theta from a scaled norm, so neither denormal nor huge r under- or overflows, and
 ///   the half-angle sine and cosine of the rounded theta (1.1 eps up to pi).
 /// r == 0 and denormal r give (r/2, 1), r/2 rounded once. |r| beyond the largest finite T, or NaN,

@@ -131,17 +131,17 @@ XFORM_HD inline axis_angle_sc<T> split_rotation_vector(const vec3<T>& phi) noexc
 }
 
 // exp(phi) from its split, bitwise as `quat_from_rotation_vector` (detail::exp_coefficients).
-// float (host code): that function itself, whose polynomial path does not use the split's sine.
+// float (host code) inside the polynomial's domain: that function's polynomial path, which does
+// not use the split's sine; beyond it the split's sine and cosine, as that function's path there.
 template <class T>
 XFORM_HD inline quat<T> quat_from_split(const vec3<T>& phi, const axis_angle_sc<T>& e) noexcept {
     if constexpr (exp_by_polynomial<T>) {
-        static_cast<void>(e);
-        return quat_from_rotation_vector(phi);
-    } else {
-        if (e.theta > huge_rotation_angle<T>()) return quat<T>(e.n * e.sh, e.ch);  // as quat_from_huge_rotation_vector
-        const T k = e.theta * T(0.5) == T(0) ? T(0.5) : e.sh / e.theta;
-        return quat<T>(phi * k, e.ch);
+        const exp_coefficients_d c = exp_coefficients_of_square(phi);
+        if (c.u <= half_angle_of_square_limit) return exp_quat_of(c);
     }
+    if (e.theta > huge_rotation_angle<T>()) return quat<T>(e.n * e.sh, e.ch);  // as quat_from_huge_rotation_vector
+    const T k = e.theta * T(0.5) == T(0) ? T(0.5) : e.sh / e.theta;
+    return quat<T>(phi * k, e.ch);
 }
 
 // The log of q (bitwise as `rotation_vector`) with its unit axis and angle; sh and ch hold
@@ -250,8 +250,8 @@ XFORM_HD inline mat3<T> so3_jacobian(const vec3<T>& phi, bool left) noexcept {
 namespace so3 {
 
 /// The exponential map: the unit quaternion of the rotation vector phi (`quat_from_rotation_vector`,
-/// rotation.hpp): float up to |phi| = 6.32, each component the exact exponential rounded once
-/// (within half an ulp plus 2e-15 |phi_i|); otherwise within 1.1 eps of the reference for angles
+/// rotation.hpp): float up to |phi| = 6.32, each component within half an ulp plus 2e-15 |phi_i|
+/// of the exact exponential; otherwise within 1.1 eps of the reference for angles
 /// up to pi, tiny and denormal ones included, and beyond pi the rounding of |phi| adds about
 /// |phi|/4 eps (5 eps at 20 rad).
 template <class T>
@@ -340,7 +340,8 @@ XFORM_HD XFORM_COLD so3::exp_and_jacobian<T> so3_exp_with_jacobian_of_large(cons
 namespace so3 {
 
 /// `exp(phi)` and `right_jacobian(phi)` together (one evaluation of the half-angle coefficients:
-/// for float up to |phi| = 6.32 the polynomials in |phi|^2, otherwise one sin and cos):
+/// for float up to |phi| = 6.32 the polynomials in |phi|^2, otherwise one sin and cos of the
+/// half angle):
 /// bitwise the same rotation as `exp` and the same matrix as `right_jacobian` (unless a compiler
 /// contracts the two call sites into multiply-adds differently: then within 2 eps).
 template <class T>
