@@ -28,6 +28,7 @@
 #include "detail/sin_cos.hpp"
 #include "angle.hpp"
 #include "quat.hpp"
+#include "rotation.hpp"
 
 XFORM_NAMESPACE_BEGIN
 
@@ -62,15 +63,13 @@ XFORM_HD XFORM_COLD quat<T> quat_exp_of_large(const quat<T>& q) noexcept {
 template <class T>
 [[nodiscard]] XFORM_HD inline quat<T> exp(const quat<T>& q) noexcept {
     if constexpr (detail::exp_by_polynomial<T>) {
-        // 2v in double (exact), its square as quat_from_rotation_vector forms it
-        const double x = 2.0 * static_cast<double>(q.x), y = 2.0 * static_cast<double>(q.y);
-        const double z = 2.0 * static_cast<double>(q.z);
-        const double u = (x * x + y * y) + z * z;
-        if (!(u <= detail::half_angle_of_square_limit)) return detail::quat_exp_of_large(q);
-        const detail::half_angle_d h = detail::half_angle_of_square(u);
-        const double e = static_cast<double>(std::exp(q.w)), ek = e * h.k;
-        return quat<T>(vec3<T>(static_cast<T>(x * ek), static_cast<T>(y * ek), static_cast<T>(z * ek)),
-                       static_cast<T>(e * h.c));
+        // the coefficients of quat_from_rotation_vector(2v) (2v exact in float; where it overflows,
+        // u is beyond the domain)
+        const detail::exp_coefficients_d c = detail::exp_coefficients_of_square(q.vec() * T(2));
+        if (!(c.u <= detail::half_angle_of_square_limit)) return detail::quat_exp_of_large(q);
+        const double e = static_cast<double>(std::exp(q.w)), ek = e * c.h.k;
+        return quat<T>(vec3<T>(static_cast<T>(c.x * ek), static_cast<T>(c.y * ek), static_cast<T>(c.z * ek)),
+                       static_cast<T>(e * c.h.c));
     } else {
         return detail::quat_exp_by_angle(q);
     }
